@@ -9,7 +9,7 @@
 
 namespace trochlea::app {
 
-SweepActivity parseFlexionRange(const std::string& text) {
+SweepActivity parseFlexionRange(const std::string& text, bool dynamic) {
     std::vector<double> v;
     std::stringstream ss(text);
     std::string part;
@@ -25,9 +25,15 @@ SweepActivity parseFlexionRange(const std::string& text) {
             throw InputError("--flexion '" + text + "': '" + part + "' is not a finite number of degrees");
         v.push_back(x);
     }
-    if (v.size() != 3) throw InputError("--flexion '" + text + "': expected FROM:TO:STEP in degrees");
+    if (dynamic) {
+        if (v.size() != 2 && v.size() != 3) throw InputError("--flexion '" + text + "': expected FROM:TO in degrees");
+        if (v.size() == 2) v.push_back(1.0);
+        if (v[0] == v[1]) throw InputError("--flexion '" + text + "': FROM and TO must differ");
+    } else {
+        if (v.size() != 3) throw InputError("--flexion '" + text + "': expected FROM:TO:STEP in degrees");
+        if (!(v[0] <= v[1])) throw InputError("--flexion '" + text + "': FROM must not exceed TO");
+    }
     if (!(v[2] > 0)) throw InputError("--flexion '" + text + "': STEP must be > 0 degrees");
-    if (!(v[0] <= v[1])) throw InputError("--flexion '" + text + "': FROM must not exceed TO");
     SweepActivity s;
     s.flexion_from = units::deg(v[0]);
     s.flexion_to = units::deg(v[1]);

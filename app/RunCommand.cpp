@@ -11,6 +11,7 @@
 #include <boost/program_options.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -38,22 +39,58 @@ void printSummary(const CsvTable& t) {
     }
 }
 
+// Command-line overrides of the model's activity settings.
+void applyRunOptions(ModelDescription& desc, const std::string& activity, const std::string& flexion,
+                     const std::string& tibia, double speed_deg_s, double quadriceps_N) {
+    const bool dynamic = activity != "sweep";
+    if (activity != desc.activity.type) {  // the file's range is for another activity: this one's defaults
+        desc.activity.range_given = false;
+        desc.sweep = SweepActivity{};
+    }
+    desc.activity.type = activity;
+    if (!flexion.empty()) {
+        desc.sweep = parseFlexionRange(flexion, dynamic);
+        desc.activity.range_given = true;
+    }
+    if (!tibia.empty()) {
+        if (tibia != "free" && tibia != "prescribed")
+            throw InputError("--tibia '" + tibia + "': expected 'free' or 'prescribed'");
+        desc.activity.tibia_free = tibia == "free";
+    }
+    if (speed_deg_s != 0) {
+        if (!(speed_deg_s > 0 && std::isfinite(speed_deg_s)))
+            throw InputError("--speed " + std::to_string(speed_deg_s) + ": expected a speed > 0 in deg/s");
+        desc.activity.speed = units::deg(speed_deg_s);
+    }
+    if (quadriceps_N >= 0) desc.quadriceps.force_N = quadriceps_N;
+    else if (quadriceps_N != -1) throw InputError("--quadriceps: expected a force >= 0 in N");
+}
+
 }  // namespace
 
 std::string defaultModelPath() { return std::string(TROCHLEA_DATA_DIR) + "/models/default.yaml"; }
 
 int runCommand(const std::vector<std::string>& args) {
     po::options_description opts(
-        "usage: trochlea run [MODEL.yaml] [--activity sweep] [--flexion FROM:TO:STEP] --out DIR\n\n"
+        "usage: trochlea run [MODEL.yaml|MODEL.osim] [--activity NAME] [--flexion FROM:TO[:STEP]] [--tibia free]\n"
+        "                    [--speed DEG_PER_S] [--quadriceps N] --out DIR\n\n"
         "Runs an activity on a knee model and writes DIR/results.csv (mm, deg, N; the header states the\n"
         "conventions). MODEL defaults to the built-in knee. Exit status: 0 ok, 2 invalid input, 3 solve failed.\n\n"
         "options");
-    std::string model, activity, flexion, out;
+    std::string model, activity, flexion, out, tibia;
+    double speed = 0, quadriceps = -1;
     opts.add_options()("help,h", "show this help")(
-        "activity", po::value<std::string>(&activity)->default_value("sweep"),
-        "activity to run: sweep (quasi-static passive flexion, tibia prescribed, patella in equilibrium)")(
+        "activity", po::value<std::string>(&activity),
+        "activity to run (default: the model's activity.type): sweep (quasi-static flexion, patella, and with "
+        "--tibia free also the tibia, in equilibrium at each angle); passive-flexion (dynamic: tibial flexion "
+        "prescribed at constant speed, constant quadriceps force); seated-extension (dynamic: femur horizontal, "
+        "tibia-foot under gravity, the quadriceps force tracks flexion FROM -> TO -> FROM)")(
         "flexion", po::value<std::string>(&flexion),
-        "flexion range FROM:TO:STEP in degrees (default: the model's activity.flexion_deg)")(
+        "flexion range FROM:TO:STEP in degrees (dynamic activities: FROM:TO; default: the model's "
+        "activity.flexion_deg when it is for this activity, else the activity's own)")(
+        "tibia", po::value<std::string>(&tibia), "sweep: 'prescribed' (along tibia_path) or 'free' (in equilibrium)")(
+        "speed", po::value<double>(&speed), "dynamic activities: flexion speed in deg/s (default 20)")(
+        "quadriceps", po::value<double>(&quadriceps), "quadriceps force in N (sweep and passive flexion)")(
         "out", po::value<std::string>(&out), "output directory (created if needed)")(
         "model", po::value<std::string>(&model), "model file (positional)");
     po::positional_options_description pos;
@@ -67,7 +104,8 @@ int runCommand(const std::vector<std::string>& args) {
     if (model.empty()) model = defaultModelPath();
     try {
         ModelDescription desc = loadAnyModel(model);
-        if (!flexion.empty()) desc.sweep = parseFlexionRange(flexion);
+        if (activity.empty()) activity = desc.activity.type;
+        applyRunOptions(desc, activity, flexion, tibia, speed, quadriceps);
         const auto t0 = std::chrono::steady_clock::now();
         KneeModel knee(desc);
         auto act = makeActivity(activity, knee.description());

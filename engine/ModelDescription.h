@@ -242,10 +242,37 @@ struct PfContactModel {
     bool use_mesh_curvature = true;       // Hertz with the femoral surface's local curvature (else sphere radius only)
 };
 
+// The tibiofemoral elastic-foundation contact between the femoral component and the tibial insert (DESIGN.md
+// section 6): the lumped layer's modulus, Poisson ratio and the two layer thicknesses, the proximity window of the
+// rays and the pressure law. Defaults: the Grand Challenge DM TKA values (Smith et al. 2018's model parameters).
+struct TfContactModel {
+    double youngs_modulus_pa = 46.3e6;
+    double poisson_ratio = 0.46;
+    double femoral_thickness = 0.005;   // m
+    double insert_thickness = 0.005;    // m
+    double min_proximity = 0;           // m
+    double max_proximity = 0.005;       // m
+    bool nonlinear = false;             // P = -K ln(1 - d/h) instead of K d/h
+};
+
 struct SweepActivity {
     double flexion_from = 0;
     double flexion_to = SimTK::convertDegreesToRadians(120.0);
     double flexion_step = SimTK::convertDegreesToRadians(1.0);
+};
+
+// The model's activity section: which activity `run` performs by default and its parameters. A dynamic activity
+// uses `sweep`'s from/to as its flexion range when `type` names it and range_given (the file's section or the
+// command line), else its own default range (passive flexion 0 -> 120 deg, seated extension 80 -> 10 -> 80 deg).
+struct ActivitySettings {
+    std::string type = "sweep";          // sweep, passive-flexion, seated-extension
+    bool range_given = false;            // sweep's range was set for `type` (file or command line)
+    bool tibia_free = false;             // sweep: the tibia's other five coordinates in equilibrium too
+    double speed = SimTK::convertDegreesToRadians(20.0);  // dynamic activities: flexion speed, rad/s
+    double sample_interval = 0.01;       // dynamic activities: output sampling, s
+    bool stop_on_lift_off = true;        // dynamic activities: a condyle lifting off stops the run
+    std::string integrator = "semi-explicit-euler2";  // dynamic activities: semi-explicit-euler2, cpodes, rk-merson
+    double accuracy = 1e-3;              // dynamic activities: the integrator's relative accuracy
 };
 
 struct ModelDescription {
@@ -264,7 +291,9 @@ struct ModelDescription {
     std::vector<BundleDescription> bundles;
     QuadricepsLoad quadriceps;
     PfContactModel pf_contact;
+    std::optional<TfContactModel> tf_contact;  // absent: no tibiofemoral contact (the tibia must be prescribed)
     SweepActivity sweep;
+    ActivitySettings activity;
     // Filled by model importers (OpenSim): the parts later issues use, what was imported, and every element not
     // understood or changed on import, one line each.
     std::vector<MuscleDescription> muscles;

@@ -178,24 +178,60 @@ PfContactModel parsePfContact(YamlMap pf) {
     return c;
 }
 
-SweepActivity parseActivity(YamlMap activity) {
-    activity.choice("type", {"sweep"});
+// The activity section: its type, the flexion range (the sweep needs a step; the dynamic activities go from `from`
+// to `to`, seated extension and back), and the options of each.
+void parseActivity(YamlMap activity, ModelDescription& model) {
+    ActivitySettings& a = model.activity;
+    a.type = activity.choice("type", {"sweep", "passive-flexion", "seated-extension"});
+    const bool sweep = a.type == "sweep";
     YamlMap f = activity.map("flexion_deg");
-    SweepActivity s;
+    SweepActivity& s = model.sweep;
     const double from = f.number("from", "deg", kFlexionDeg);
     const YamlValue to_v = f.at("to", "a number in deg");
     const double to = to_v.number("deg", kFlexionDeg);
-    if (!(to > from))
+    if (sweep && !(to > from))
         to_v.fail("expected a number greater than from (" + fmt(from) + ") in deg, got " + to_v.found());
-    const YamlValue step_v = f.at("step", "a number > 0 in deg");
-    const double step = step_v.number("deg", NumberRange::positive());
-    if ((to - from) / step > 1e6) step_v.fail("step " + fmt(step) + " deg gives more than a million poses");
+    if (!sweep && !(to != from)) to_v.fail("expected a number other than from (" + fmt(from) + ") in deg");
+    double step = 1;
+    if (sweep || f.has("step")) {
+        const YamlValue step_v = f.at("step", "a number > 0 in deg");
+        step = step_v.number("deg", NumberRange::positive());
+        if (std::abs(to - from) / step > 1e6) step_v.fail("step " + fmt(step) + " deg gives more than a million poses");
+    }
     s.flexion_from = deg(from);
     s.flexion_to = deg(to);
     s.flexion_step = deg(step);
+    a.range_given = true;
     f.finish();
+    if (auto t = activity.find("tibia")) a.tibia_free = t->choice({"prescribed", "free"}) == "free";
+    if (a.tibia_free && !model.tf_contact)
+        activity.at("tibia", "").fail("a free tibia needs a tf_contact section (tibiofemoral contact)");
+    a.speed = deg(activity.number("speed_deg_per_s", "deg/s", NumberRange::positive(), units::toDeg(a.speed)));
+    a.sample_interval = activity.number("sample_interval_s", "s", NumberRange::positive(), a.sample_interval);
+    if (auto v = activity.find("stop_on_lift_off")) a.stop_on_lift_off = v->boolean();
+    if (auto v = activity.find("integrator")) a.integrator = v->choice({"semi-explicit-euler2", "cpodes", "rk-merson"});
+    a.accuracy = activity.number("accuracy", "", NumberRange::inRange(1e-8, 0.1), a.accuracy);
     activity.finish();
-    return s;
+}
+
+TfContactModel parseTfContact(YamlMap tf) {
+    TfContactModel c;
+    c.youngs_modulus_pa =
+        tf.number("youngs_modulus_MPa", "MPa", NumberRange::positive(), c.youngs_modulus_pa * 1e-6) * 1e6;
+    c.poisson_ratio = tf.number("poisson_ratio", "", NumberRange::inHalfOpen(0, 0.5), c.poisson_ratio);
+    c.femoral_thickness = lengthMm(tf, "femoral_thickness_mm", NumberRange::positive(), c.femoral_thickness);
+    c.insert_thickness = lengthMm(tf, "insert_thickness_mm", NumberRange::positive(), c.insert_thickness);
+    c.min_proximity = lengthMm(tf, "min_proximity_mm", NumberRange::nonNegative(), c.min_proximity);
+    c.max_proximity = lengthMm(tf, "max_proximity_mm", NumberRange::positive(), c.max_proximity);
+    if (!(c.max_proximity > c.min_proximity)) {
+        const std::string msg = "expected max_proximity_mm (" + fmt(units::toMm(c.max_proximity)) +
+                                " mm) greater than min_proximity_mm (" + fmt(units::toMm(c.min_proximity)) + " mm)";
+        if (auto v = tf.find("max_proximity_mm")) v->fail(msg);
+        throw InputError(tf.file(), tf.line(), tf.key(), msg);
+    }
+    if (auto law = tf.find("law")) c.nonlinear = law->choice({"linear", "nonlinear"}) == "nonlinear";
+    tf.finish();
+    return c;
 }
 
 // A table path must cover every flexion the model asks of it.
@@ -223,7 +259,8 @@ ModelDescription parseDocument(const YAML::Node& root, const std::string& source
     if (auto pf = top.optionalMap("pf_contact")) model.pf_contact = parsePfContact(*pf);
     model.quadriceps = parseQuadriceps(top.map("quadriceps"));
     model.bundles = parseLigaments(top.sequence("ligaments"));
-    model.sweep = parseActivity(top.map("activity"));
+    if (auto tf = top.optionalMap("tf_contact")) model.tf_contact = parseTfContact(*tf);
+    parseActivity(top.map("activity"), model);
     top.finish();
 
     // Cross-section checks.

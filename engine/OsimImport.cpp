@@ -354,6 +354,29 @@ private:
             p.lumped = f.lumped;
             m_.contact_pairs.push_back(p);
         }
+        // The tibiofemoral pair becomes the knee's elastic-foundation contact (between the implant meshes below).
+        for (const auto& p : m_.contact_pairs) {
+            const bool femurTibia = (p.casting.body == BodyId::Femur && p.target.body == BodyId::Tibia) ||
+                                    (p.casting.body == BodyId::Tibia && p.target.body == BodyId::Femur);
+            if (!femurTibia || m_.tf_contact) continue;
+            const ContactSurfaceDescription& fem = p.casting.body == BodyId::Femur ? p.casting : p.target;
+            const ContactSurfaceDescription& tib = p.casting.body == BodyId::Tibia ? p.casting : p.target;
+            TfContactModel tf;
+            tf.youngs_modulus_pa = tib.material.youngs_modulus_pa;
+            tf.poisson_ratio = tib.material.poisson_ratio;
+            tf.femoral_thickness = fem.thickness;
+            tf.insert_thickness = tib.thickness;
+            tf.min_proximity = p.min_proximity;
+            tf.max_proximity = p.max_proximity;
+            tf.nonlinear = p.nonlinear;
+            m_.tf_contact = tf;
+            if (fem.material.youngs_modulus_pa != tib.material.youngs_modulus_pa ||
+                fem.material.poisson_ratio != tib.material.poisson_ratio)
+                m_.import_notes.push_back("contact pair '" + p.name + "': the two meshes' materials differ; the "
+                                          "lumped layer uses the tibial mesh's E and nu");
+            if (!p.lumped)
+                m_.import_notes.push_back("contact pair '" + p.name + "': non-lumped layers are treated as lumped");
+        }
         // The implants: the femoral and patellar meshes of the PF pair, else the first mesh on each body.
         const ContactSurfaceDescription* part[3] = {nullptr, nullptr, nullptr};
         for (const auto& p : m_.contact_pairs)

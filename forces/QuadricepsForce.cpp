@@ -71,6 +71,7 @@ void QuadricepsForce::setMagnitude(SimTK::State& state, double magnitude_N) cons
 }
 
 double QuadricepsForce::getMagnitude(const SimTK::State& state) const {
+    if (law_) return law_->calcMagnitude(state);
     return SimTK::Value<double>::downcast(state.getDiscreteVariable(magnitude_subsystem_, magnitude_index_)).get();
 }
 
@@ -99,6 +100,12 @@ Vec3 QuadricepsForce::calcDirection_G(const SimTK::State& state) const {
 }
 
 bool QuadricepsForce::isWrapping(const SimTK::State& state) const { return calcLineF(state).path.wraps; }
+
+double QuadricepsForce::calcPathLength(const SimTK::State& state) const {
+    if (load_.line == QuadricepsLoad::Line::FixedDirection) return 0;
+    const LineF line = calcLineF(state);
+    return line.path.length > 0 ? line.path.length : (load_.p_F_origin - line.p_FI).norm();
+}
 
 void QuadricepsForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                 SimTK::Vector_<Vec3>&, SimTK::Vector&) const {

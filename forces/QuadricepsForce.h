@@ -7,7 +7,16 @@
 
 #include <Simbody.h>
 
+#include <memory>
+
 namespace trochlea {
+
+// A magnitude computed from the state (e.g. a tracking controller, from time, positions and velocities), in N.
+class QuadricepsMagnitudeLaw {
+public:
+    virtual ~QuadricepsMagnitudeLaw() = default;
+    virtual double calcMagnitude(const SimTK::State& state) const = 0;  // finite and >= 0; Velocity stage
+};
 
 // Line of action:
 // - TowardFemurPoint: along the straight line from the insertion to p_F_origin or, with `wrap` and when that line
@@ -16,8 +25,9 @@ namespace trochlea {
 //   momentum-conserving), so the load is internal between femur and patella.
 // - FixedDirection: along direction_F (rotating with the femur), an external load with no reaction; the wrap
 //   cylinder is ignored.
-// The magnitude lives in a discrete state variable (invalidates Stage::Dynamics), default force_N. It is a
-// follower-type load with no potential energy: calcPotentialEnergy returns 0.
+// The magnitude lives in a discrete state variable (invalidates Stage::Dynamics), default force_N, unless a
+// magnitude law is set. calcPotentialEnergy returns 0: the load is treated as external work (a constant magnitude
+// along the path does work F * (shortening of calcPathLength)).
 class QuadricepsForce : public SimTK::Force::Custom::Implementation {
 public:
     // Throws InputError for a zero fixed direction or wrap axis, or a wrap radius <= 0 when wrap is set.
@@ -26,12 +36,20 @@ public:
 
     // Magnitude (N, finite and >= 0, else InputError); changes take effect at the next realize(Dynamics).
     void setMagnitude(SimTK::State& state, double magnitude_N) const;
+    // The magnitude acting in this state: the law's when one is set, else the discrete variable.
     double getMagnitude(const SimTK::State& state) const;
+    // Replaces the discrete variable by a law (nullptr: back to the variable). Not owned by the State: set it
+    // before integrating, for the system this force belongs to.
+    void setMagnitudeLaw(std::shared_ptr<const QuadricepsMagnitudeLaw> law) { law_ = std::move(law); }
+    bool hasMagnitudeLaw() const { return law_ != nullptr; }
 
     // Unit direction of the pull on the patella, in ground (Position stage); zero if the insertion sits on the
     // femoral point.
     SimTK::Vec3 calcDirection_G(const SimTK::State& state) const;
     bool isWrapping(const SimTK::State& state) const;              // Position stage
+    // Length of the tendon line from the insertion to the femoral point, over the cylinder when wrapping (m);
+    // 0 for FixedDirection. Position stage.
+    double calcPathLength(const SimTK::State& state) const;
     SimTK::Vec3 calcInsertion_G(const SimTK::State& state) const;  // Position stage, m
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
@@ -55,6 +73,7 @@ private:
     // Allocated in realizeTopology (topology information, not state values; Simbody's own idiom).
     mutable SimTK::SubsystemIndex magnitude_subsystem_;
     mutable SimTK::DiscreteVariableIndex magnitude_index_;
+    std::shared_ptr<const QuadricepsMagnitudeLaw> law_;
 };
 
 }  // namespace trochlea

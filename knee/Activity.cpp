@@ -1,7 +1,9 @@
 #include "knee/Activity.h"
 
 #include "engine/Error.h"
+#include "knee/PassiveFlexion.h"
 #include "knee/QuasiStaticSweep.h"
+#include "knee/SeatedExtension.h"
 
 #include <functional>
 #include <map>
@@ -12,7 +14,9 @@ namespace {
 using Maker = std::function<std::unique_ptr<Activity>(const ModelDescription&)>;
 const std::map<std::string, Maker>& registry() {
     static const std::map<std::string, Maker> r = {
-        {"sweep", [](const ModelDescription& m) { return std::make_unique<QuasiStaticSweep>(m.sweep); }},
+        {"sweep", [](const ModelDescription& m) { return std::make_unique<QuasiStaticSweep>(m.sweep, m.activity.tibia_free); }},
+        {"passive-flexion", [](const ModelDescription& m) { return std::make_unique<PassiveFlexion>(m); }},
+        {"seated-extension", [](const ModelDescription& m) { return std::make_unique<SeatedExtension>(m); }},
     };
     return r;
 }

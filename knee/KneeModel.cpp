@@ -9,6 +9,29 @@ namespace trochlea {
 
 using namespace SimTK;
 
+// A function of time that forwards to a replaceable target (zero when none), so that one PrescribedMotion
+// constraint built with the system can follow whatever flexion profile an activity sets later.
+class ForwardingFunction : public SimTK::Function {
+public:
+    void setTarget(const Function* f) { target_.reset(f ? f->clone() : nullptr); }
+    bool hasTarget() const { return target_ != nullptr; }
+    Real calcValue(const Vector& x) const override { return target_ ? target_->calcValue(x) : 0; }
+    Real calcDerivative(const Array_<int>& d, const Vector& x) const override {
+        return target_ ? target_->calcDerivative(d, x) : 0;
+    }
+    int getArgumentSize() const override { return 1; }
+    int getMaxDerivativeOrder() const override { return 2; }
+    Function* clone() const override {
+        auto* f = new ForwardingFunction;
+        f->setTarget(target_.get());
+        return f;
+    }
+
+private:
+    std::unique_ptr<Function> target_;
+};
+
+
 namespace {
 
 Body::Rigid rigidBody(const trochlea::MassProperties& mp) {
@@ -17,6 +40,19 @@ Body::Rigid rigidBody(const trochlea::MassProperties& mp) {
 }
 
 Transform permuted() { return Transform(bushingFramePermutation(), Vec3(0)); }
+
+ElasticFoundationOptions tfOptions(const TfContactModel& tf, Side side) {
+    ElasticFoundationOptions o;
+    o.E = tf.youngs_modulus_pa;
+    o.nu = tf.poisson_ratio;
+    o.casting_thickness = tf.insert_thickness;  // the insert casts (fewer triangles on both built-in and DM)
+    o.target_thickness = tf.femoral_thickness;
+    o.min_proximity = tf.min_proximity;
+    o.max_proximity = tf.max_proximity;
+    o.linear = !tf.nonlinear;
+    o.lateral_is_plus_z = side == Side::Right;
+    return o;
+}
 
 }  // namespace
 
@@ -27,8 +63,12 @@ KneeModel::KneeModel(ModelDescription description)
       matter_(system_),
       forces_(system_),
       tibia_(matter_.Ground(), permuted(), rigidBody(desc_.tibia), permuted()),
-      patella_(matter_.Ground(), permuted(), rigidBody(desc_.patella), permuted()) {
-    Force::UniformGravity(forces_, matter_, desc_.gravity_F);
+      patella_(matter_.Ground(), permuted(), rigidBody(desc_.patella), permuted()),
+      gravity_(forces_, matter_, desc_.gravity_F),
+      flexionFunction_(new ForwardingFunction),
+      flexionConstraint_(matter_, flexionFunction_, tibia_.getMobilizedBodyIndex(), MobilizerQIndex(0)) {
+    flexionConstraint_.setDisabledByDefault(true);
+    flexionSign_ = tibiaPoseFromQ(Vec6(1, 0, 0, 0, 0, 0), desc_.side).flexion;
 
     // Slack lengths from the reference pose, computed from the same Bushing transforms Simbody uses.
     const ReferencePose ref = referencePoseOf(desc_);
@@ -72,8 +112,20 @@ KneeModel::KneeModel(ModelDescription description)
     Force::Custom(forces_, contact);
     pfContact_ = contact;
 
+    if (desc_.tf_contact) {
+        tibialScene_ = std::make_shared<const MeshScene>(implants_.tibial_M);
+        const BodyMesh insert{tibia_.getMobilizedBodyIndex(), implants_.X_TM_tibial, tibialScene_};
+        const BodyMesh femoral{matter_.Ground().getMobilizedBodyIndex(), implants_.X_FM_femoral, femoralScene_};
+        auto* tf = new ElasticFoundationContactForce(matter_, insert, femoral, tfOptions(*desc_.tf_contact, desc_.side),
+                                                     EfCasting::First, tibia_.getMobilizedBodyIndex());
+        Force::Custom(forces_, tf);
+        tfContact_ = tf;
+    }
+
     for (int i = 0; i < 6; ++i)
         patellaDampers_.emplace_back(forces_, patella_, MobilizerUIndex(i), 0.0);
+    for (int i = 1; i < 6; ++i)
+        tibiaDampers_.emplace_back(forces_, tibia_, MobilizerUIndex(i), 0.0);
 
     system_.realizeTopology();
     state_ = system_.getDefaultState();
@@ -84,16 +136,19 @@ KneeModel::KneeModel(ModelDescription description)
     zeroUdot_ = 0;
 }
 
-void KneeModel::setTibiaPose(const TibiaPose& pose) {
-    const Vec6 q = tibiaPoseToQ(pose, desc_.side);
+void KneeModel::setTibiaPose(const TibiaPose& pose) { setTibiaQ(tibiaPoseToQ(pose, desc_.side)); }
+
+TibiaPose KneeModel::tibiaPose() const { return tibiaPoseFromQ(tibiaQ(), desc_.side); }
+
+void KneeModel::setTibiaQ(const Vec6& q) {
     for (int i = 0; i < 6; ++i) tibia_.setOneQ(state_, i, q[i]);
     tibia_.setU(state_, Vec6(0));
 }
 
-TibiaPose KneeModel::tibiaPose() const {
+Vec6 KneeModel::tibiaQ() const {
     Vec6 q;
     for (int i = 0; i < 6; ++i) q[i] = tibia_.getOneQ(state_, i);
-    return tibiaPoseFromQ(q, desc_.side);
+    return q;
 }
 
 void KneeModel::setPatellaQ(const Vec6& q) {
@@ -115,8 +170,18 @@ void KneeModel::setQuadricepsForce(double force_N) { quadriceps_->setMagnitude(s
 
 double KneeModel::quadricepsForce() const { return quadriceps_->getMagnitude(state_); }
 
+void KneeModel::setQuadricepsLaw(std::shared_ptr<const QuadricepsMagnitudeLaw> law) {
+    quadriceps_->setMagnitudeLaw(std::move(law));
+    system_.realize(state_, Stage::Instance);
+    state_.invalidateAllCacheAtOrAbove(Stage::Dynamics);
+}
+
 void KneeModel::setPatellaDamping(double rotational, double translational) {
     for (int i = 0; i < 6; ++i) patellaDampers_[i].setDamping(state_, i < 3 ? rotational : translational);
+}
+
+void KneeModel::setTibiaDamping(double rotational, double translational) {
+    for (int i = 0; i < 5; ++i) tibiaDampers_[i].setDamping(state_, i < 2 ? rotational : translational);
 }
 
 void KneeModel::lockTibia(bool locked) {
@@ -124,16 +189,39 @@ void KneeModel::lockTibia(bool locked) {
     else tibia_.unlock(state_);
 }
 
-Vec6 KneeModel::calcPatellaGeneralizedForce() {
+void KneeModel::calcGeneralizedForces(Vec6& tibia, Vec6& patella) {
     system_.realize(state_, Stage::Dynamics);
     const Vector_<SpatialVec>& bodyForces = system_.getRigidBodyForces(state_, Stage::Dynamics);
     const Vector& mobilityForces = system_.getMobilityForces(state_, Stage::Dynamics);
     matter_.calcResidualForceIgnoringConstraints(state_, mobilityForces, bodyForces, zeroUdot_, scratchResidual_);
     // residual = M udot - f_applied - (velocity terms, zero here): the applied force is its negative.
-    const int u0 = patella_.getFirstUIndex(state_);
-    Vec6 f;
-    for (int i = 0; i < 6; ++i) f[i] = -scratchResidual_[u0 + i];
-    return f;
+    const int ut = tibia_.getFirstUIndex(state_), up = patella_.getFirstUIndex(state_);
+    for (int i = 0; i < 6; ++i) {
+        tibia[i] = -scratchResidual_[ut + i];
+        patella[i] = -scratchResidual_[up + i];
+    }
 }
+
+Vec6 KneeModel::calcPatellaGeneralizedForce() {
+    Vec6 t, p;
+    calcGeneralizedForces(t, p);
+    return p;
+}
+
+Vec6 KneeModel::calcTibiaGeneralizedForce() {
+    Vec6 t, p;
+    calcGeneralizedForces(t, p);
+    return t;
+}
+
+void KneeModel::setGravity(const Vec3& g_F) { gravity_.setGravityVector(state_, g_F); }
+
+void KneeModel::prescribeTibiaFlexion(const Function* flexion_of_time) {
+    flexionFunction_->setTarget(flexion_of_time);
+    if (flexion_of_time) flexionConstraint_.enable(state_);
+    else flexionConstraint_.disable(state_);
+}
+
+bool KneeModel::tibiaFlexionPrescribed() const { return !flexionConstraint_.isDisabled(state_); }
 
 }  // namespace trochlea

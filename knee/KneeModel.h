@@ -1,9 +1,11 @@
 // The knee as a Simbody system built from a ModelDescription: femur = ground, tibia and patella on 6-DOF
-// Bushing mobilizers (KneeCoordinates.h), ligament/tendon bundles, the quadriceps load and the PF contact.
+// Bushing mobilizers (KneeCoordinates.h), ligament/tendon bundles, the quadriceps load, the PF contact and, when
+// the model has one, the tibiofemoral elastic-foundation contact.
 // Keeps one long-lived working State (DESIGN.md section 11: never evaluate on unrealized copies). SI units.
 #pragma once
 
 #include "bodies/ImplantGeometry.h"
+#include "contact/ElasticFoundationContactForce.h"
 #include "contact/MeshScene.h"
 #include "contact/SphereMeshContactForce.h"
 #include "engine/ModelDescription.h"
@@ -16,6 +18,8 @@
 #include <vector>
 
 namespace trochlea {
+
+class ForwardingFunction;
 
 class KneeModel {
 public:
@@ -33,16 +37,22 @@ public:
     // Poses of the working state (velocities are kept zero by the quasi-static activities).
     void setTibiaPose(const TibiaPose& pose);
     TibiaPose tibiaPose() const;
+    void setTibiaQ(const SimTK::Vec6& q);
+    SimTK::Vec6 tibiaQ() const;
     void setPatellaQ(const SimTK::Vec6& q);
     SimTK::Vec6 patellaQ() const;
     void setPatellaPose(const PatellaPose& pose);
     PatellaPose patellaPose() const;
     void setQuadricepsForce(double force_N);
-    double quadricepsForce() const;
+    double quadricepsForce() const;  // the force acting in the working state (a law's when one is set)
+    // A law (e.g. a tracking controller) replacing the quadriceps' set force; nullptr restores it.
+    void setQuadricepsLaw(std::shared_ptr<const QuadricepsMagnitudeLaw> law);
 
     // Viscous damping on the patella's six coordinates (N m s/rad, N s/m); zero except while the static solver
     // relaxes a poor first guess by damped motion (it acts only on velocities, so statics never see it).
     void setPatellaDamping(double rotational, double translational);
+    // The same on the tibia's five coordinates other than flexion (for the full knee's relaxation).
+    void setTibiaDamping(double rotational, double translational);
     // Holds the tibia where it is (a Simbody lock) while time is integrated with it prescribed.
     void lockTibia(bool locked);
     // Replaces the working state by one integrated from it (same system), e.g. after a relaxation.
@@ -51,6 +61,19 @@ public:
     // Net applied generalized force on the patella's six coordinates (N m about the Bushing axes, then N) at
     // zero velocity: zero at static equilibrium. Realizes the working state to Dynamics.
     SimTK::Vec6 calcPatellaGeneralizedForce();
+    // The same for the tibia's six coordinates (N m, then N).
+    SimTK::Vec6 calcTibiaGeneralizedForce();
+    // Both at once, from one realization: tibia's six, then the patella's six.
+    void calcGeneralizedForces(SimTK::Vec6& tibia, SimTK::Vec6& patella);
+
+    // Gravity in the femur frame (m/s^2), e.g. the seated posture of an activity.
+    void setGravity(const SimTK::Vec3& g_F);
+    // Prescribes the tibia's flexion coordinate as a function of time (a Simbody PrescribedMotion constraint on the
+    // Bushing's first coordinate; flexion in rad, time in s); nullptr releases it. The function is copied.
+    void prescribeTibiaFlexion(const SimTK::Function* flexion_of_time);
+    bool tibiaFlexionPrescribed() const;
+    // The sign s with flexion = s * q0 of the tibia's Bushing (right knee -1, left +1).
+    double tibiaFlexionSign() const { return flexionSign_; }
 
     SimTK::MobilizedBodyIndex tibiaIndex() const { return tibia_.getMobilizedBodyIndex(); }
     SimTK::MobilizedBodyIndex patellaIndex() const { return patella_.getMobilizedBodyIndex(); }
@@ -58,21 +81,28 @@ public:
     const std::vector<const BundleForce*>& bundles() const { return bundles_; }
     const std::vector<double>& slackLengths() const { return slackLengths_; }
     const QuadricepsForce& quadriceps() const { return *quadriceps_; }
+    // The tibiofemoral contact, or nullptr when the model has none.
+    const ElasticFoundationContactForce* tfContact() const { return tfContact_; }
 
 private:
     ModelDescription desc_;
     ImplantGeometry implants_;
-    std::shared_ptr<const MeshScene> femoralScene_;
+    std::shared_ptr<const MeshScene> femoralScene_, tibialScene_;
     SimTK::MultibodySystem system_;
     SimTK::SimbodyMatterSubsystem matter_;
     SimTK::GeneralForceSubsystem forces_;
     SimTK::MobilizedBody::Bushing tibia_;
     SimTK::MobilizedBody::Bushing patella_;
     const SphereMeshContactForce* pfContact_ = nullptr;  // owned by the force subsystem
-    const QuadricepsForce* quadriceps_ = nullptr;
+    QuadricepsForce* quadriceps_ = nullptr;  // owned by the force subsystem
+    const ElasticFoundationContactForce* tfContact_ = nullptr;
+    SimTK::Force::Gravity gravity_;
+    ForwardingFunction* flexionFunction_;  // owned by flexionConstraint_
+    SimTK::Constraint::PrescribedMotion flexionConstraint_;
+    double flexionSign_ = -1;
     std::vector<const BundleForce*> bundles_;
     std::vector<double> slackLengths_;
-    std::vector<SimTK::Force::MobilityLinearDamper> patellaDampers_;
+    std::vector<SimTK::Force::MobilityLinearDamper> patellaDampers_, tibiaDampers_;
     SimTK::State state_;
     SimTK::Vector_<SimTK::SpatialVec> scratchBodyForces_;
     SimTK::Vector scratchMobilityForces_, scratchResidual_, zeroUdot_;

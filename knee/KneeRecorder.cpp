@@ -24,8 +24,9 @@ double patellarTendonForce(const KneeModel& knee) {
     return f;
 }
 
-KneeRecorder::KneeRecorder(const KneeModel& knee) {
-    columns_ = {"flexion_deg",
+KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic) : dynamic_(dynamic), tf_(knee.tfContact()) {
+    if (dynamic_) columns_.push_back("time_s");
+    const std::vector<std::string> base = {"flexion_deg",
                 "tibia_adduction_deg",
                 "tibia_internal_rotation_deg",
                 "tibia_x_mm",
@@ -50,6 +51,12 @@ KneeRecorder::KneeRecorder(const KneeModel& knee) {
                 "quadriceps_wrapping",
                 "patellar_tendon_force_N",
                 "pt_quad_ratio"};
+    columns_.insert(columns_.end(), base.begin(), base.end());
+    if (tf_)
+        for (const char* c : {"tf_contact_total_N", "tf_contact_medial_N", "tf_contact_lateral_N",
+                              "tf_medial_cop_x_mm", "tf_medial_cop_z_mm", "tf_lateral_cop_x_mm", "tf_lateral_cop_z_mm",
+                              "tf_contact_area_mm2", "tf_max_pressure_MPa"})
+            columns_.push_back(c);
     for (const BundleForce* b : knee.bundles()) {
         columns_.push_back(b->name() + "_length_mm");
         columns_.push_back(b->name() + "_strain");
@@ -75,6 +82,11 @@ CsvTable KneeRecorder::makeTable(const std::string& activity) const {
     t.addComment("pf_contact_x/y/z: centre of the PF contact force in the femur frame; medial/lateral by the side of "
                  "the patellar XY plane each contact region lies on");
     t.addComment("pt_quad_ratio = patellar_tendon_force_N / quadriceps_force_N");
+    if (tf_)
+        t.addComment("tf_contact: elastic-foundation load (sum of pressure x area) on the tibial insert, medial and "
+                     "lateral by the sign of z in the tibia frame; tf_*_cop_x/z: centres of pressure in the tibia "
+                     "frame");
+    if (dynamic_) t.addComment("time_s: simulated time from the starting equilibrium; eq_* columns: the start's");
     return t;
 }
 
@@ -84,6 +96,7 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
     const SimTK::State& s = knee.state();
     std::vector<double> row;
     row.reserve(columns_.size());
+    if (dynamic_) row.push_back(s.getTime());
 
     const TibiaPose tp = knee.tibiaPose();
     // Flexion is the prescribed input: written rounded to 1e-9 deg so that 30 deg does not read 29.999999999999996.
@@ -112,12 +125,30 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
     const double fpt = patellarTendonForce(knee);
     row.insert(row.end(), {fq, knee.quadriceps().isWrapping(s) ? 1.0 : 0.0, fpt, fq > 0 ? fpt / fq : kNaN});
 
+    if (tf_) {
+        const EfContactResult tf = knee.tfContact()->evaluate(s);
+        const SimTK::Transform& X_FT = knee.matter().getMobilizedBody(knee.tibiaIndex()).getBodyTransform(s);
+        auto cop = [&](const EfCompartment& c, int axis) {
+            return c.load_N > 0 ? toMm((~X_FT * c.centre_of_pressure)[axis]) : kNaN;
+        };
+        row.insert(row.end(), {tf.total.load_N, tf.medial.load_N, tf.lateral.load_N, cop(tf.medial, 0),
+                               cop(tf.medial, 2), cop(tf.lateral, 0), cop(tf.lateral, 2), tf.total.area * 1e6,
+                               tf.total.max_pressure * 1e-6});
+    }
     for (const BundleForce* b : knee.bundles())
         row.insert(row.end(), {toMm(b->calcLength(s)), b->calcStrain(s), b->calcTension(s)});
 
-    row.insert(row.end(), {eq.residual_force_N, eq.residual_moment_Nm * 1e3, double(eq.iterations),
-                           eq.converged ? 1.0 : 0.0});
+    if (eq.iterations < 0) row.insert(row.end(), {kNaN, kNaN, kNaN, kNaN});  // no equilibrium at this row
+    else
+        row.insert(row.end(), {eq.residual_force_N, eq.residual_moment_Nm * 1e3, double(eq.iterations),
+                               eq.converged ? 1.0 : 0.0});
     return row;
+}
+
+double KneeRecorder::value(const std::vector<double>& row, const std::string& column) const {
+    for (std::size_t i = 0; i < columns_.size() && i < row.size(); ++i)
+        if (columns_[i] == column) return row[i];
+    return kNaN;
 }
 
 }  // namespace trochlea

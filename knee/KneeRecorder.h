@@ -14,13 +14,19 @@ namespace trochlea {
 
 class KneeRecorder {
 public:
-    explicit KneeRecorder(const KneeModel& knee);
+    // dynamic: rows start with time_s (the quasi-static sweep has none). TF contact columns when the knee has it.
+    explicit KneeRecorder(const KneeModel& knee, bool dynamic = false);
     CsvTable makeTable(const std::string& activity) const;  // columns and header comments
     // One row at the knee's current working state (realizes it to Dynamics).
     std::vector<double> sample(KneeModel& knee, const EquilibriumReport& eq) const;
 
+    // The values of `column` in a row made by sample() (NaN if there is no such column).
+    double value(const std::vector<double>& row, const std::string& column) const;
+
 private:
     std::vector<std::string> columns_;
+    bool dynamic_ = false;
+    bool tf_ = false;
 };
 
 // Sum of the tensions of the bundles of the group `patellar_tendon` (N).

@@ -1,5 +1,6 @@
-// Quasi-static passive flexion: the tibia prescribed along its path, the patella in static equilibrium at each
-// flexion angle of a range (continuation from the previous solutions). Angles rad.
+// Quasi-static passive flexion: at each flexion angle of a range, the patella in static equilibrium with the tibia
+// prescribed along its path or, with a free tibia, the tibia's other five coordinates and the patella together
+// (knee/KneeEquilibrium.h); continuation from the previous solutions. Angles rad.
 #pragma once
 
 #include "knee/Activity.h"
@@ -11,12 +12,15 @@ std::vector<double> sweepAngles(const SweepActivity& sweep);
 
 class QuasiStaticSweep : public Activity {
 public:
-    explicit QuasiStaticSweep(const SweepActivity& sweep) : sweep_(sweep) {}
+    explicit QuasiStaticSweep(const SweepActivity& sweep, bool tibiaFree = false) : sweep_(sweep), tibiaFree_(tibiaFree) {}
     std::string name() const override { return "sweep"; }
     ActivityResult run(KneeModel& knee) override;
 
 private:
+    ActivityResult runPrescribedTibia(KneeModel& knee);
+    ActivityResult runFreeTibia(KneeModel& knee);
     SweepActivity sweep_;
+    bool tibiaFree_;
 };
 
 }  // namespace trochlea

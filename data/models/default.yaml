@@ -35,7 +35,7 @@ bodies:
 tibia_path:
   axis:
     point_mm: [0, 0, 0]
-    tibia_origin_at_zero_mm: [0, -24, 0]
+    tibia_origin_at_zero_mm: [0, -20.2, 0]   # insert in light contact with the distal condyles
 
 # Reference pose: ligament reference strains are measured here; the patella pose is also the first guess.
 reference_pose:
@@ -112,6 +112,47 @@ ligaments:
      path: [{body: femur, point_mm: [0, 4, 39]}, {body: patella, point_mm: [2, 2, 22]}]}
   - {name: LPFL_distal, group: LPFL, law: blankevoort, stiffness_N: 2000, reference_strain: 0.01,
      path: [{body: femur, point_mm: [0, 4, 39]}, {body: patella, point_mm: [2, -2, 21]}]}
+
+  # Tibiofemoral ligaments of the built-in knee (a cruciate-retaining TKA: no ACL). Stiffness (N per unit strain)
+  # and reference strain at the reference pose (upright, 0 deg) from Kebbach et al. 2020 (Materials 13:2365,
+  # ../shared/reference/ligaments_kebbach2020.csv); the attachment points are the project's own design on the
+  # built-in geometry (femur frame: origin midway between the epicondyles; tibia frame: the insert's dish centres
+  # at y = 0). Kebbach list no separate deep MCL: the posterior MCL bundle is the deepest here.
+  - {name: PCL_anterior, group: PCL, law: blankevoort, stiffness_N: 3000, reference_strain: -0.10,
+     path: [{body: femur, point_mm: [2, -4, -8]}, {body: tibia, point_mm: [-20, -6, -1]}]}
+  - {name: PCL_posterior, group: PCL, law: blankevoort, stiffness_N: 1500, reference_strain: -0.03,
+     path: [{body: femur, point_mm: [-6, -2, -10]}, {body: tibia, point_mm: [-22, -10, 0]}]}
+  - {name: MCL_anterior, group: MCL, law: blankevoort, stiffness_N: 1500, reference_strain: 0.04,
+     path: [{body: femur, point_mm: [2, 3, -40]}, {body: tibia, point_mm: [10, -50, -28]}]}
+  - {name: MCL_central, group: MCL, law: blankevoort, stiffness_N: 1500, reference_strain: 0.04,
+     path: [{body: femur, point_mm: [0, 2, -41]}, {body: tibia, point_mm: [4, -52, -30]}]}
+  - {name: MCL_posterior, group: MCL, law: blankevoort, stiffness_N: 1500, reference_strain: 0.02,
+     path: [{body: femur, point_mm: [-3, 2, -40]}, {body: tibia, point_mm: [-4, -48, -31]}]}
+  - {name: LCL_anterior, group: LCL, law: blankevoort, stiffness_N: 2250, reference_strain: -0.25,
+     path: [{body: femur, point_mm: [2, 2, 40]}, {body: tibia, point_mm: [-2, -42, 38]}]}
+  - {name: LCL_posterior, group: LCL, law: blankevoort, stiffness_N: 2250, reference_strain: 0.08,
+     path: [{body: femur, point_mm: [-2, 2, 40]}, {body: tibia, point_mm: [-8, -42, 38]}]}
+  - {name: OPL_proximal, group: OPL, law: blankevoort, stiffness_N: 1250, reference_strain: 0.06,
+     path: [{body: femur, point_mm: [-18, 20, -10]}, {body: tibia, point_mm: [-24, -10, -14]}]}
+  - {name: OPL_distal, group: OPL, law: blankevoort, stiffness_N: 1500, reference_strain: 0.04,
+     path: [{body: femur, point_mm: [-18, 16, -14]}, {body: tibia, point_mm: [-24, -14, -18]}]}
+  - {name: pCAP_lateral, group: pCAP, law: blankevoort, stiffness_N: 2500, reference_strain: 0.05,
+     path: [{body: femur, point_mm: [-18, 18, 22]}, {body: tibia, point_mm: [-24, -8, 22]}]}
+  - {name: pCAP_medial, group: pCAP, law: blankevoort, stiffness_N: 2500, reference_strain: 0.05,
+     path: [{body: femur, point_mm: [-18, 18, -22]}, {body: tibia, point_mm: [-24, -8, -22]}]}
+  - {name: APL, group: APL, law: blankevoort, stiffness_N: 1500, reference_strain: 0.04,
+     path: [{body: femur, point_mm: [-14, 14, 28]}, {body: tibia, point_mm: [-22, -14, 34]}]}
+
+# Tibiofemoral contact: elastic foundation between the femoral component and the insert (DESIGN.md section 6).
+# Layer values of the Grand Challenge DM TKA model (E 46.3 MPa, nu 0.46, 5 mm each side), used here for want of
+# values for the built-in parts.
+tf_contact:
+  youngs_modulus_MPa: 46.3
+  poisson_ratio: 0.46
+  femoral_thickness_mm: 5
+  insert_thickness_mm: 5
+  max_proximity_mm: 5
+  law: linear
 
 activity:
   type: sweep

@@ -26,7 +26,8 @@ std::string defaultModelText() {
 
 ModelDescription defaultModel() { return loadModelFile(dataDir() + "/models/default.yaml"); }
 
-ModelDescription symmetricModel() {
+namespace {
+std::string symmetricText(bool freeTibia) {
     std::string t = defaultModelText();
     replaceOnce(t, "medial_facet_height_mm: 5", "medial_facet_height_mm: 7");
     const auto ligaments = t.find("\nligaments:") + 1;
@@ -42,9 +43,26 @@ ModelDescription symmetricModel() {
      path: [{body: femur, point_mm: [0, 4, -39]}, {body: patella, point_mm: [2, 2, -22]}]}
   - {name: LPFL, group: LPFL, law: blankevoort, stiffness_N: 2000, reference_strain: 0.01,
      path: [{body: femur, point_mm: [0, 4, 39]}, {body: patella, point_mm: [2, 2, 22]}]}
+)" + std::string(freeTibia ? R"(  - {name: MCL, group: MCL, law: blankevoort, stiffness_N: 2000, reference_strain: 0.04,
+     path: [{body: femur, point_mm: [0, 2, -40]}, {body: tibia, point_mm: [2, -48, -34]}]}
+  - {name: LCL, group: LCL, law: blankevoort, stiffness_N: 2000, reference_strain: 0.04,
+     path: [{body: femur, point_mm: [0, 2, 40]}, {body: tibia, point_mm: [2, -48, 34]}]}
+  - {name: PCL, group: PCL, law: blankevoort, stiffness_N: 3000, reference_strain: -0.05,
+     path: [{body: femur, point_mm: [2, -4, 0]}, {body: tibia, point_mm: [-20, -6, 0]}]}
+  - {name: pCAP_medial, group: pCAP, law: blankevoort, stiffness_N: 2500, reference_strain: 0.05,
+     path: [{body: femur, point_mm: [-18, 18, -22]}, {body: tibia, point_mm: [-24, -8, -22]}]}
+  - {name: pCAP_lateral, group: pCAP, law: blankevoort, stiffness_N: 2500, reference_strain: 0.05,
+     path: [{body: femur, point_mm: [-18, 18, 22]}, {body: tibia, point_mm: [-24, -8, 22]}]}
+tf_contact: {youngs_modulus_MPa: 46.3, poisson_ratio: 0.46, femoral_thickness_mm: 5, insert_thickness_mm: 5}
+)" : "") + "\n");
+    return t;
+}
+}  // namespace
 
-)");
-    return parseModel(t, "symmetric-test-model", dataDir() + "/models");
+ModelDescription symmetricModel() { return parseModel(symmetricText(false), "symmetric-test-model", dataDir() + "/models"); }
+
+ModelDescription symmetricFreeTibiaModel() {
+    return parseModel(symmetricText(true), "symmetric-free-tibia-test-model", dataDir() + "/models");
 }
 
 }  // namespace trochlea::test

@@ -1,0 +1,129 @@
+#include "knee/DynamicRun.h"
+
+#include "engine/Units.h"
+
+#include <cmath>
+#include <memory>
+#include <cstdio>
+
+namespace trochlea {
+
+namespace {
+
+std::string at(double t, double flexion_deg) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "at t = %.3f s, flexion %.2f deg", t, flexion_deg);
+    return buf;
+}
+
+// The fault a sample shows, or an empty string.
+std::string faultOf(const KneeRecorder& rec, const std::vector<double>& row, const DynamicRunSettings& s) {
+    const double boi = rec.value(row, "boi");
+    if (std::isfinite(boi) && boi > s.dislocation_boi) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "the patella dislocates laterally (BOI %.3f > %.2f)", boi, s.dislocation_boi);
+        return buf;
+    }
+    const double quad = rec.value(row, "quadriceps_force_N"), pf = rec.value(row, "pf_contact_total_N");
+    if (quad > 1 && pf == 0) return "the patella lost contact with the femoral component under quadriceps load";
+    if (s.stop_on_lift_off) {
+        const double med = rec.value(row, "tf_contact_medial_N"), lat = rec.value(row, "tf_contact_lateral_N");
+        char buf[160];
+        if (med == 0 && lat > s.lift_off_min_load_N) {
+            std::snprintf(buf, sizeof buf, "lift-off of the medial condyle (lateral load %.1f N)", lat);
+            return buf;
+        }
+        if (lat == 0 && med > s.lift_off_min_load_N) {
+            std::snprintf(buf, sizeof buf, "lift-off of the lateral condyle (medial load %.1f N)", med);
+            return buf;
+        }
+    }
+    return "";
+}
+
+bool finiteState(const SimTK::State& s) {
+    const SimTK::Vector& q = s.getQ();
+    const SimTK::Vector& u = s.getU();
+    for (int i = 0; i < q.size(); ++i)
+        if (!std::isfinite(q[i])) return false;
+    for (int i = 0; i < u.size(); ++i)
+        if (!std::isfinite(u[i])) return false;
+    return true;
+}
+
+}  // namespace
+
+void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const DynamicRunSettings& settings,
+                        const EquilibriumReport& startReport, ActivityResult& result) {
+    SimTK::State start = knee.state();
+    start.setTime(0);
+    std::unique_ptr<SimTK::Integrator> owned;
+    if (settings.integrator == "cpodes")
+        owned = std::make_unique<SimTK::CPodesIntegrator>(knee.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+    else if (settings.integrator == "rk-merson")
+        owned = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(knee.system());
+    else
+        owned = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(knee.system());
+    SimTK::Integrator& integ = *owned;
+    integ.setAccuracy(settings.accuracy);
+    integ.setConstraintTolerance(1e-6);
+    integ.setReturnEveryInternalStep(false);
+    SimTK::TimeStepper ts(knee.system(), integ);
+    ts.setReportAllSignificantStates(false);
+    ts.initialize(start);
+    knee.setState(ts.getState());
+
+    struct Stats {  // the integrator's work, written into the table's header when the run ends
+        const SimTK::Integrator& i;
+        CsvTable& table;
+        ~Stats() {
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "integrator work: %d steps (%d attempted), %d force evaluations, %d "
+                          "error-test failures", i.getNumStepsTaken(), i.getNumStepsAttempted(),
+                          i.getNumRealizations(), i.getNumErrorTestFailures());
+            table.addComment(buf);
+        }
+    } stats{integ, result.table};
+    const int samples = static_cast<int>(std::floor(settings.duration_s / settings.sample_interval_s + 1e-9));
+    EquilibriumReport none;  // the eq_* columns: the start's in row 0, not applicable (NaN) after
+    none.iterations = -1;
+    for (int k = 0; k <= samples; ++k) {
+        const double t = k * settings.sample_interval_s;
+        if (k > 0) {
+            try {
+                const SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(t);
+                if (st == SimTK::Integrator::EndOfSimulation || ts.getTime() < t - 1e-9) {
+                    knee.setState(ts.getState());
+                    result.ok = false;
+                    result.failure = "the integrator stopped " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) +
+                                     " (" + integ.getTerminationReasonString(integ.getTerminationReason()) + ")";
+                    return;
+                }
+            } catch (const std::exception& e) {
+                knee.setState(ts.getState());
+                result.ok = false;
+                std::string what = e.what();
+                if (what.size() > 200) what = what.substr(0, 200) + "...";
+                result.failure = "the integrator failed " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) +
+                                 ": " + what;
+                return;
+            }
+            knee.setState(ts.getState());
+        }
+        if (!finiteState(knee.state())) {
+            result.ok = false;
+            result.failure = "the state became non-finite " + at(t, NAN);
+            return;
+        }
+        const std::vector<double> row = recorder.sample(knee, k == 0 ? startReport : none);
+        result.table.addRow(row);
+        const std::string fault = faultOf(recorder, row, settings);
+        if (!fault.empty()) {
+            result.ok = false;
+            result.failure = fault + " " + at(t, recorder.value(row, "flexion_deg"));
+            return;
+        }
+    }
+}
+
+}  // namespace trochlea

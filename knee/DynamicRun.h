@@ -1,0 +1,43 @@
+// Time integration of the knee from its working state with outputs at a fixed sampling interval, independent of the
+// integrator's steps, and the faults that stop a run (DESIGN.md section 7; issue 4 part 5). SI units.
+//
+// Integrators (Simbody, error-controlled, chosen by ActivitySettings::integrator):
+// - semi-explicit-euler2 (default): Simbody's SemiExplicitEuler2, first-order semi-explicit (symplectic) Euler
+//   with a second-order error estimate. The stiff part is the patella (0.035 kg) on its Hertz contact (about
+//   1e6 N/m: modes near 1 kHz) and the tibia on the elastic foundation; on the faceted meshes the contact forces
+//   have kinks (a ray crossing a target edge) that keep every method's steps near 0.2-0.4 ms, and there the
+//   cheap steps of this method won: on the built-in knee's passive flexion 0-30 deg (1 s) it used 6300 force
+//   evaluations at accuracy 1e-2 against 15100 for CPodes BDF at 1e-4 and 14800 for Runge-Kutta-Merson at 1e-3,
+//   with PF forces within 0.15 N (0.4 %) of CPodes at 1e-4.
+// - cpodes: variable-order BDF with Newton iterations (implicit); rk-merson: explicit 4th/5th order.
+// Constraint tolerance 1e-6.
+#pragma once
+
+#include "knee/Activity.h"
+#include "knee/KneeModel.h"
+#include "knee/KneeRecorder.h"
+#include "knee/PatellaEquilibrium.h"
+
+#include <functional>
+#include <string>
+
+namespace trochlea {
+
+struct DynamicRunSettings {
+    double duration_s = 1;
+    double sample_interval_s = 0.01;
+    std::string integrator = "semi-explicit-euler2";
+    double accuracy = 1e-3;
+    bool stop_on_lift_off = true;
+    double lift_off_min_load_N = 20;   // a condyle lifts off: zero load while the other carries more than this
+    double dislocation_boi = 1.0;      // the patella dislocates: BOI beyond this (all of it lateral of the sulcus)
+};
+
+// Integrates from the knee's working state (time reset to 0) to duration_s, appending one row per sample to
+// result.table (which must come from recorder.makeTable; row 0 carries startReport's eq_* values). Stops with result.ok = false and a one-line reason
+// naming the time, flexion and what happened on an integrator failure, a non-finite output, a dislocating
+// patella or (when enabled) a condyle lifting off; the rows so far stay, the knee is left at the last state.
+void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const DynamicRunSettings& settings,
+                        const EquilibriumReport& startReport, ActivityResult& result);
+
+}  // namespace trochlea

@@ -1,0 +1,165 @@
+#include "knee/KneeEquilibrium.h"
+
+#include "knee/KneeCoordinates.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace trochlea {
+
+namespace {
+constexpr double kQuadForceScale_N = 10;   // typical size of the quadriceps force unknown
+constexpr double kMomentScale_Nm = 0.01;   // a moment of 0.01 N m weighs like a force of 1 N
+}  // namespace
+
+KneeEquilibriumSolver::KneeEquilibriumSolver(KneeModel& knee, bool quadricepsUnknown)
+    : knee_(knee), quadricepsUnknown_(quadricepsUnknown) {
+    const int n = unknowns();
+    options_.x_scale.resize(n);
+    options_.r_scale.resize(n);
+    // x = tibia q1..q5 (qx, qy: rad; three translations: m), patella q0..q5, [quadriceps force N]
+    const double xs[11] = {0.01, 0.01, 1e-3, 1e-3, 1e-3, 0.01, 0.01, 0.01, 1e-3, 1e-3, 1e-3};
+    const double rs[11] = {kMomentScale_Nm, kMomentScale_Nm, 1, 1, 1, kMomentScale_Nm, kMomentScale_Nm,
+                           kMomentScale_Nm, 1, 1, 1};
+    for (int i = 0; i < 11; ++i) {
+        options_.x_scale[i] = xs[i];
+        options_.r_scale[i] = rs[i];
+    }
+    if (quadricepsUnknown_) {
+        options_.x_scale[11] = kQuadForceScale_N;
+        options_.r_scale[11] = kMomentScale_Nm;
+    }
+    options_.tolerance = 1e-6;  // 1e-6 N and 1e-8 N m
+    options_.max_iterations = 200;
+    options_.max_step = 2.0;    // 2 mm, 0.02 rad or 20 N per step
+}
+
+void KneeEquilibriumSolver::apply(const Eigen::VectorXd& x, double flexion_q) {
+    knee_.setTibiaQ(SimTK::Vec6(flexion_q, x[0], x[1], x[2], x[3], x[4]));
+    knee_.setPatellaQ(SimTK::Vec6(x[5], x[6], x[7], x[8], x[9], x[10]));
+    if (quadricepsUnknown_) knee_.setQuadricepsForce(std::max(0.0, x[11]));
+}
+
+KneeEquilibriumReport KneeEquilibriumSolver::solve(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
+                                                   double quadriceps_guess_N) {
+    KneeEquilibriumReport first = newton(tibia_guess, patella_guess, quadriceps_guess_N);
+    if (first.eq.converged) return first;
+    relax(tibia_guess, patella_guess, 2.0);
+    KneeEquilibriumReport second = newton(knee_.tibiaQ(), knee_.patellaQ(), first.quadriceps_force_N);
+    second.eq.relaxed = true;
+    second.eq.iterations += first.eq.iterations;
+    second.eq.evaluations += first.eq.evaluations;
+    if (!second.eq.converged) second.eq.message += " (also after damped relaxation)";
+    if (second.eq.converged || second.eq.residual_force_N < first.eq.residual_force_N) return second;
+    first.eq.message += " (also after damped relaxation)";
+    knee_.setTibiaQ(first.tibia_q);
+    knee_.setPatellaQ(first.eq.q);
+    knee_.setQuadricepsForce(first.quadriceps_force_N);
+    return first;
+}
+
+void KneeEquilibriumSolver::relax(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
+                                  double max_time_s) {
+    knee_.setTibiaQ(tibia_guess);
+    knee_.setPatellaQ(patella_guess);
+    // Near-critical damping for the contacts (patella ~0.03 kg on ~1e5-1e6 N/m, tibia ~3 kg on ~1e6 N/m).
+    knee_.setPatellaDamping(0.02, 200.0);
+    knee_.setTibiaDamping(5.0, 2000.0);
+    const SimTK::Function::Constant hold(tibia_guess[0], 1);
+    knee_.prescribeTibiaFlexion(&hold);
+    SimTK::State s = knee_.state();
+    s.setTime(0);
+    SimTK::RungeKuttaMersonIntegrator integ(knee_.system());
+    integ.setAccuracy(1e-4);
+    integ.setConstraintTolerance(1e-8);
+    integ.setInternalStepLimit(2000);
+    SimTK::TimeStepper ts(knee_.system(), integ);
+    ts.initialize(s);
+    for (double t = 0.02; t <= max_time_s + 1e-12; t += 0.02) {
+        try {
+            if (ts.stepTo(t) != SimTK::Integrator::ReachedReportTime && ts.getTime() < t - 1e-12) break;
+        } catch (const std::exception&) {
+            break;
+        }
+        if (integ.getNumStepsTaken() > 20000) break;
+        const SimTK::Vector& u = ts.getState().getU();
+        double umax = 0;
+        for (int i = 0; i < u.size(); ++i) umax = std::max(umax, std::abs(u[i]));
+        if (umax < 1e-4) break;  // rad/s and m/s: settled
+    }
+    knee_.setState(ts.getState());
+    knee_.prescribeTibiaFlexion(nullptr);
+    knee_.setPatellaDamping(0, 0);
+    knee_.setTibiaDamping(0, 0);
+    SimTK::Vec6 t = knee_.tibiaQ();
+    t[0] = tibia_guess[0];
+    const SimTK::Vec6 p = knee_.patellaQ();
+    knee_.state().setTime(0);
+    knee_.setTibiaQ(t);   // zero velocities again
+    knee_.setPatellaQ(p);
+}
+
+KneeEquilibriumReport KneeEquilibriumSolver::newton(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
+                                                    double quadriceps_guess_N) {
+    const int n = unknowns();
+    const double flexion_q = tibia_guess[0];
+    if (!quadricepsUnknown_) knee_.setQuadricepsForce(quadriceps_guess_N);
+    auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+        apply(x, flexion_q);
+        SimTK::Vec6 ft, fp;
+        knee_.calcGeneralizedForces(ft, fp);
+        for (int i = 0; i < 5; ++i) r[i] = ft[i + 1];
+        for (int i = 0; i < 6; ++i) r[5 + i] = fp[i];
+        if (quadricepsUnknown_) {
+            // A negative force is not a quadriceps: below zero the residual keeps growing so Newton turns back.
+            r[11] = ft[0] + (x[11] < 0 ? -x[11] * 1e-3 : 0.0);
+        }
+    };
+    Eigen::VectorXd x0(n);
+    for (int i = 0; i < 5; ++i) x0[i] = tibia_guess[i + 1];
+    for (int i = 0; i < 6; ++i) x0[5 + i] = patella_guess[i];
+    if (quadricepsUnknown_) x0[11] = quadriceps_guess_N;
+    const NewtonResult nr = solveNewton(residual, x0, options_);
+
+    KneeEquilibriumReport rep;
+    rep.eq.converged = nr.converged;
+    rep.eq.iterations = nr.iterations;
+    rep.eq.evaluations = nr.evaluations;
+    rep.eq.message = nr.message;
+    apply(nr.x, flexion_q);
+    rep.tibia_q = knee_.tibiaQ();
+    rep.eq.q = knee_.patellaQ();
+    rep.quadriceps_force_N = knee_.quadricepsForce();
+    Eigen::VectorXd r(n);
+    residual(nr.x, r);
+    apply(nr.x, flexion_q);  // leave the state at the solution (the residual call set the same values)
+    for (int i = 0; i < n; ++i) {
+        const bool moment = options_.r_scale[i] == kMomentScale_Nm;
+        double& worst = moment ? rep.eq.residual_moment_Nm : rep.eq.residual_force_N;
+        worst = std::max(worst, std::abs(r[i]));
+    }
+    return rep;
+}
+
+KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bool quadricepsUnknown) {
+    const ModelDescription& d = knee.description();
+    KneeEquilibriumSolver solver(knee, quadricepsUnknown);
+    const double from = d.reference_flexion;
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(flexion - from) / SimTK::convertDegreesToRadians(5.0))));
+    SimTK::Vec6 tib = tibiaPoseToQ(tibiaPoseAt(d.tibia_path, from), d.side);
+    SimTK::Vec6 pat = patellaPoseToQ(d.patella_initial, d.side);
+    double quad = d.quadriceps.force_N;
+    KneeEquilibriumReport rep;
+    for (int i = 0; i <= steps; ++i) {
+        const double a = from + (flexion - from) * i / steps;
+        tib[0] = tibiaPoseToQ(tibiaPoseAt(d.tibia_path, a), d.side)[0];
+        rep = solver.solve(tib, pat, quad);
+        if (!rep.eq.converged) return rep;
+        tib = rep.tibia_q;
+        pat = rep.eq.q;
+        quad = rep.quadriceps_force_N;
+    }
+    return rep;
+}
+
+}  // namespace trochlea

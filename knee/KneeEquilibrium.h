@@ -1,0 +1,52 @@
+// Static equilibrium of the tibia and the patella together (DESIGN.md section 7): the tibia's flexion is given and
+// its other five coordinates and the patella's six are unknown (11), or in addition the quadriceps force is the
+// unknown that holds the given flexion, with the tibia's flexion moment as its residual (12). Levenberg-Marquardt
+// Newton (engine/NewtonSolver.h) on the net generalized forces at zero velocity. When Newton stalls, the knee is
+// relaxed by heavily damped motion (flexion held, Runge-Kutta-Merson, at most 2 s or 20000 steps) and Newton
+// restarts from where it settled. SI units.
+#pragma once
+
+#include "engine/NewtonSolver.h"
+#include "knee/KneeModel.h"
+#include "knee/PatellaEquilibrium.h"
+
+namespace trochlea {
+
+struct KneeEquilibriumReport {
+    EquilibriumReport eq;          // over all unknowns; eq.q is the patella's solution (or best pose)
+    SimTK::Vec6 tibia_q;           // the tibia's coordinates (flexion as given)
+    double quadriceps_force_N = 0; // solved, or as given
+};
+
+class KneeEquilibriumSolver {
+public:
+    // quadricepsUnknown: the quadriceps force is solved for so that the tibia's flexion moment vanishes.
+    KneeEquilibriumSolver(KneeModel& knee, bool quadricepsUnknown);
+    // Solves from the guesses (the tibia's flexion stays at tibia_guess's) and leaves the knee's working state at
+    // the returned pose, with the returned quadriceps force.
+    KneeEquilibriumReport solve(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
+                                double quadriceps_guess_N);
+    NewtonOptions& options() { return options_; }
+    int unknowns() const { return quadricepsUnknown_ ? 12 : 11; }
+
+private:
+    void apply(const Eigen::VectorXd& x, double flexion_q);
+    KneeEquilibriumReport newton(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
+                                 double quadriceps_guess_N);
+    // Damped motion from the guess with flexion held; leaves the knee at rest where it settled.
+    void relax(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess, double max_time_s);
+    KneeModel& knee_;
+    bool quadricepsUnknown_;
+    NewtonOptions options_;
+};
+
+}  // namespace trochlea
+
+namespace trochlea {
+
+// The equilibrium at `flexion` (rad) reached by continuation from the model's reference flexion in steps of at most
+// 5 deg, the tibia starting on its path and the patella at the model's initial pose; with quadricepsUnknown the
+// quadriceps force is solved for at every step (guess: the model's force). Leaves the knee at the solution.
+KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bool quadricepsUnknown);
+
+}  // namespace trochlea

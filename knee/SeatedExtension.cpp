@@ -1,0 +1,153 @@
+#include "knee/SeatedExtension.h"
+
+#include "engine/Error.h"
+#include "engine/Units.h"
+#include "knee/KneeEquilibrium.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace trochlea {
+
+double ExtensionProfile::duration() const { return 2 * std::abs(to - from) / speed; }
+
+double ExtensionProfile::flexion(double t) const {
+    const double half = 0.5 * duration(), dir = to > from ? 1.0 : -1.0;
+    const double tt = std::clamp(t, 0.0, duration());
+    return tt <= half ? from + dir * speed * tt : to - dir * speed * (tt - half);
+}
+
+double ExtensionProfile::rate(double t) const {
+    const double half = 0.5 * duration(), dir = to > from ? 1.0 : -1.0;
+    if (t < 0 || t > duration()) return 0;
+    return t <= half ? dir * speed : -dir * speed;
+}
+
+namespace {
+
+// The tracking controller as the quadriceps' magnitude law.
+class TrackingQuadriceps : public QuadricepsMagnitudeLaw {
+public:
+    TrackingQuadriceps(const KneeModel& knee, ExtensionProfile profile, std::vector<double> grid,
+                       std::vector<double> staticForce)
+        : matter_(knee.matter()), tibia_(knee.tibiaIndex()), sign_(knee.tibiaFlexionSign()), profile_(profile),
+          grid_(std::move(grid)), static_(std::move(staticForce)) {}
+
+    double calcMagnitude(const SimTK::State& s) const override {
+        const auto& tibia = matter_.getMobilizedBody(tibia_);
+        const double flexion = sign_ * tibia.getOneQ(s, 0), rate = sign_ * tibia.getOneU(s, 0);
+        const double t = s.getTime();
+        const double f = staticForceAt(profile_.flexion(t)) +
+                         SeatedExtension::kProportionalGain_N_per_rad * (flexion - profile_.flexion(t)) +
+                         SeatedExtension::kDerivativeGain_Ns_per_rad * (rate - profile_.rate(t));
+        return std::max(0.0, f);
+    }
+
+    double staticForceAt(double flexion) const {  // grid_ ascending
+        if (flexion <= grid_.front()) return static_.front();
+        if (flexion >= grid_.back()) return static_.back();
+        const auto it = std::upper_bound(grid_.begin(), grid_.end(), flexion);
+        const std::size_t i = static_cast<std::size_t>(it - grid_.begin());
+        const double w = (flexion - grid_[i - 1]) / (grid_[i] - grid_[i - 1]);
+        return (1 - w) * static_[i - 1] + w * static_[i];
+    }
+
+private:
+    const SimTK::SimbodyMatterSubsystem& matter_;
+    SimTK::MobilizedBodyIndex tibia_;
+    double sign_;
+    ExtensionProfile profile_;
+    std::vector<double> grid_, static_;
+};
+
+}  // namespace
+
+SeatedExtension::SeatedExtension(const ModelDescription& m) {
+    profile_.from = units::deg(80.0);
+    profile_.to = units::deg(10.0);
+    profile_.speed = m.activity.speed;
+    if (m.activity.range_given && m.activity.type == name()) {
+        profile_.from = m.sweep.flexion_from;
+        profile_.to = m.sweep.flexion_to;
+    }
+    settings_.duration_s = profile_.duration();
+    settings_.sample_interval_s = m.activity.sample_interval;
+    settings_.stop_on_lift_off = m.activity.stop_on_lift_off;
+    settings_.integrator = m.activity.integrator;
+    settings_.accuracy = m.activity.accuracy;
+}
+
+ActivityResult SeatedExtension::run(KneeModel& knee) {
+    const ModelDescription& d = knee.description();
+    if (!knee.tfContact())
+        throw InputError(d.source_file, 0, "tf_contact",
+                         "seated extension needs tibiofemoral contact (a tf_contact section or an OpenSim contact pair)");
+    const KneeRecorder recorder(knee, true);
+    ActivityResult result;
+    result.table = recorder.makeTable(name());
+    const double g = d.gravity_F.norm();
+    knee.setGravity(SimTK::Vec3(-g, 0, 0));
+    char buf[300];
+    std::snprintf(buf, sizeof buf, "seated extension %.1f -> %.1f -> %.1f deg at %.1f deg/s; femur horizontal, "
+                  "gravity %.3f m/s^2 along -X of the femur; quadriceps tracking controller Kp %.0f N/rad, Kd %.0f "
+                  "N s/rad on the static force; integrator %s, accuracy %.0e",
+                  units::toDeg(profile_.from), units::toDeg(profile_.to), units::toDeg(profile_.from),
+                  units::toDeg(profile_.speed), g, kProportionalGain_N_per_rad, kDerivativeGain_Ns_per_rad,
+                  settings_.integrator.c_str(), settings_.accuracy);
+    result.table.addComment(buf);
+
+    // The static quadriceps force on a 5 deg grid, by continuation from the start.
+    const KneeEquilibriumReport start = solveKneeEquilibriumAt(knee, profile_.from, true);
+    if (!start.eq.converged) {
+        result.table.addRow(recorder.sample(knee, start.eq));
+        result.ok = false;
+        result.failure = "the starting equilibrium (quadriceps force unknown) at " +
+                         std::to_string(units::toDeg(profile_.from)) + " deg did not converge: " + start.eq.message;
+        return result;
+    }
+    const SimTK::State startState = knee.state();
+    KneeEquilibriumSolver solver(knee, true);
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(profile_.to - profile_.from) / units::deg(5.0))));
+    std::vector<std::pair<double, double>> table;
+    table.emplace_back(profile_.from, start.quadriceps_force_N);
+    KneeEquilibriumReport prev = start;
+    for (int i = 1; i <= n; ++i) {
+        const double a = profile_.from + (profile_.to - profile_.from) * i / n;
+        SimTK::Vec6 tq = prev.tibia_q;
+        tq[0] = a * knee.tibiaFlexionSign();
+        const KneeEquilibriumReport rep = solver.solve(tq, prev.eq.q, prev.quadriceps_force_N);
+        if (!rep.eq.converged) {
+            std::snprintf(buf, sizeof buf, "the static quadriceps force at %.1f deg did not converge (%s); the "
+                          "controller's table stops at %.1f deg", units::toDeg(a), rep.eq.message.c_str(),
+                          units::toDeg(table.back().first));
+            result.table.addComment(buf);
+            break;
+        }
+        table.emplace_back(a, rep.quadriceps_force_N);
+        prev = rep;
+    }
+    std::sort(table.begin(), table.end());
+    std::vector<double> grid, force;
+    for (const auto& [a, f] : table) {
+        grid.push_back(a);
+        force.push_back(f);
+    }
+    knee.setState(startState);
+    knee.setQuadricepsLaw(std::make_shared<TrackingQuadriceps>(knee, profile_, grid, force));
+    integrateAndRecord(knee, recorder, settings_, start.eq, result);
+    knee.setQuadricepsLaw(nullptr);
+
+    // Tracking error over the samples written.
+    const int it = result.table.columnIndex("time_s"), ifl = result.table.columnIndex("flexion_deg");
+    double worst = 0;
+    for (const auto& row : result.table.rows())
+        worst = std::max(worst, std::abs(row[ifl] - units::toDeg(profile_.flexion(row[it]))));
+    std::snprintf(buf, sizeof buf, "tracking: largest |flexion - target| over the samples %.3f deg", worst);
+    result.table.addComment(buf);
+    knee.setGravity(d.gravity_F);
+    return result;
+}
+
+}  // namespace trochlea

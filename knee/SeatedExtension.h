@@ -1,0 +1,38 @@
+// Seated knee extension (Michaud et al.; DESIGN.md section 7): the femur fixed horizontally (anterior up, so gravity
+// is -X of the femur frame), the tibia-foot hanging under gravity, the tibia and patella free (12 DOF), and the
+// quadriceps force driven by a tracking controller so that flexion follows `from` -> `to` -> `from` at constant
+// speed. Controller: F = F_static(target) + Kp (flexion - target) + Kd (flexion rate - target rate), clamped at 0,
+// where F_static is the quadriceps force that holds each flexion in static equilibrium (solved beforehand on a
+// 5 deg grid, linearly interpolated). Starts from the static equilibrium at `from`. Angles rad, speed rad/s.
+#pragma once
+
+#include "knee/Activity.h"
+#include "knee/DynamicRun.h"
+
+#include <vector>
+
+namespace trochlea {
+
+// The target flexion of the cycle from -> to -> from at constant speed (rad, rad/s, s): value and rate.
+struct ExtensionProfile {
+    double from = 0, to = 0, speed = 0;
+    double duration() const;
+    double flexion(double t) const;
+    double rate(double t) const;
+};
+
+class SeatedExtension : public Activity {
+public:
+    explicit SeatedExtension(const ModelDescription& model);
+    std::string name() const override { return "seated-extension"; }
+    ActivityResult run(KneeModel& knee) override;
+
+    static constexpr double kProportionalGain_N_per_rad = 3000;
+    static constexpr double kDerivativeGain_Ns_per_rad = 200;
+
+private:
+    ExtensionProfile profile_;
+    DynamicRunSettings settings_;
+};
+
+}  // namespace trochlea
