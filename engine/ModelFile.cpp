@@ -223,6 +223,7 @@ ModelDescription parseDocument(const YAML::Node& root, const std::string& source
     if (auto pf = top.optionalMap("pf_contact")) model.pf_contact = parsePfContact(*pf);
     model.quadriceps = parseQuadriceps(top.map("quadriceps"));
     model.bundles = parseLigaments(top.sequence("ligaments"));
+    if (top.has("muscles")) model.muscles = parseMuscles(top.sequence("muscles"));
     model.sweep = parseActivity(top.map("activity"));
     top.finish();
 

@@ -25,6 +25,8 @@ BodyId bodyFromName(const std::string& name) {
     return BodyId::Patella;
 }
 
+}  // namespace
+
 std::vector<PathPoint> parsePath(const YamlValue& path_v) {
     std::vector<PathPoint> path;
     for (const auto& item : path_v.sequence(2)) {
@@ -45,6 +47,8 @@ std::vector<PathPoint> parsePath(const YamlValue& path_v) {
                     ": a path must join at least two bodies");
     return path;
 }
+
+namespace {
 
 BundleDescription parseBundle(YamlMap b) {
     BundleDescription d;

@@ -28,7 +28,10 @@ FemoralComponent parseFemoralComponent(YamlMap component, const Context& ctx);
 TibialInsert parseTibialInsert(YamlMap insert, const Context& ctx);
 PatellarButton parsePatellarButton(YamlMap button, const Context& ctx);
 
+// A path of at least two points {body, point_mm} joining at least two bodies (mm in the file, m out).
+std::vector<PathPoint> parsePath(const YamlValue& path);
 std::vector<BundleDescription> parseLigaments(const std::vector<YamlValue>& items);
+std::vector<MuscleDescription> parseMuscles(const std::vector<YamlValue>& items);
 QuadricepsLoad parseQuadriceps(YamlMap quadriceps);
 
 }  // namespace trochlea::modelfile

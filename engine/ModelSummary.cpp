@@ -199,7 +199,7 @@ void contactPairs(std::ostream& out, const std::vector<ContactPairDescription>& 
 
 void muscles(std::ostream& out, const std::vector<MuscleDescription>& muscles) {
     if (muscles.empty()) return;
-    out << "Muscles crossing the knee (no force element yet): " << muscles.size() << "\n";
+    out << "Muscles crossing the knee (not used by the knee yet): " << muscles.size() << "\n";
     for (const auto& mu : muscles)
         out << "  " << mu.name << " (" << mu.type << "): F_max " << num(mu.max_isometric_force)
             << " N, optimal fibre " << mmOf(mu.optimal_fiber_length) << ", tendon slack "

@@ -55,5 +55,23 @@ TEST(ModelFileFuzz, MutatedDefaultEitherParsesOrThrowsInputError) {
     EXPECT_GT(out.input_errors, 0);
 }
 
+TEST(ModelFileFuzz, MutatedMusclesSectionEitherParsesOrThrowsInputError) {
+    const std::string text = test::defaultModelText();
+    const std::size_t start = text.find("\nmuscles:");
+    ASSERT_NE(start, std::string::npos);
+    const std::string alphabet = "{}[]:,-#&*!|>'\"%@` \t\n0123456789.eE+xyz~";
+    std::mt19937 rng(11u);
+    std::uniform_int_distribution<std::size_t> at(start, text.size() - 1), pick(0, alphabet.size() - 1);
+    Outcomes out;
+    for (int i = 0; i < 300; ++i) {
+        std::string t = text;
+        const std::size_t n = at(rng);
+        t[n] = alphabet[pick(rng)];
+        out.run(t, "byte " + std::to_string(n) + " set to '" + std::string(1, t[n]) + "'");
+    }
+    EXPECT_EQ(out.parsed + out.input_errors, 300);
+    EXPECT_GT(out.input_errors, 0);
+}
+
 }  // namespace
 }  // namespace trochlea
