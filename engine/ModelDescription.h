@@ -176,7 +176,8 @@ struct BundleDescription {
 };
 
 // A Hill-type muscle crossing the knee, with OpenSim's parameters (Millard 2012 or Thelen 2003), its path in the
-// trochlea body frames and the wrap surfaces it uses. Read by the Hill-muscle work; no force element yet.
+// trochlea body frames and the wrap surfaces it uses. From the OpenSim importer or a model file's `muscles:`
+// section (type "HillMuscle"); forces/HillMuscle.h is its force element (the knee does not use it yet).
 struct MuscleDescription {
     std::string name;
     std::string type;                     // e.g. "Millard2012EquilibriumMuscle"

@@ -48,6 +48,8 @@ struct HillMuscleKinematics {
     bool tendon_slack = false;
 };
 
+// The path is straight segments between its points: a description's wrap_surfaces are not used yet, and an
+// imported Millard2012 muscle gets Thelen's curves here (its parameters keep their meaning).
 class HillMuscle : public SimTK::Force::Custom::Implementation {
 public:
     // `forces` is the GeneralForceSubsystem the Force::Custom holding this implementation is added to (its state
