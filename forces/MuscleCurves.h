@@ -6,8 +6,7 @@
 namespace trochlea {
 
 // Shape constants of Thelen's curves. Defaults: those of OpenSim's Thelen2003Muscle (opensim-core
-// Thelen2003Muscle.cpp): gamma 0.45, k_PE 5, eps0 0.6 (passive strain at F_max, Thelen's young-adult value),
-// A_f 0.25, f_len 1.8.
+// Thelen2003Muscle.cpp): gamma 0.45, k_PE 5, eps0 0.6 (passive fibre strain at F_max), A_f 0.25, f_len 1.8.
 struct ThelenCurveParams {
     double active_shape = 0.45;            // gamma: width of the Gaussian active force-length curve
     double passive_shape = 5.0;            // k_PE: exponential shape factor of the passive curve
