@@ -1,6 +1,7 @@
-// Benchmarks of the mesh-to-mesh elastic foundation (tibiofemoral contact): the ray-cast query alone (Embree
-// single rays and 4/8/16 packets), query + pressures + compartments, and the Simbody force's calcForce, on the
-// built-in femoral component vs insert and on the DM meshes (when ../shared is present). Casting = the insert.
+// Benchmarks of the mesh-to-mesh elastic foundation (tibiofemoral contact): the ray-cast query alone, query +
+// pressures + compartments (warm cache in a solve, along a moving path with rebuilds, cold), the Embree-ray
+// reference method, and the Simbody force's calcForce, on the built-in femoral component vs insert and on the DM
+// meshes (when ../shared is present). Casting = the insert.
 #include "bodies/MeshIO.h"
 #include "bodies/ParametricFemoralComponent.h"
 #include "bodies/ParametricTibialInsert.h"
@@ -23,12 +24,26 @@ using SimTK::Transform;
 using SimTK::Vec3;
 
 // A contact case: femoral component (target) fixed in F, insert (casting) at 16 poses X_FI jittered by +-5 um
-// and +-0.01 deg around the nominal, so that successive evaluations differ as in a solve.
+// and +-0.01 deg around the nominal, so that successive evaluations differ as in a solve; and 400 poses of a slow
+// closed path around the nominal (moving), as successive steps of an integration.
 struct Case {
     std::shared_ptr<const MeshScene> femur, insert;
-    std::vector<Transform> poses;
+    std::vector<Transform> poses, path;
     std::string placement;
 };
+
+// 400 steps around a loop: +-0.3 mm anterior-posterior and medial-lateral, +-2 deg about the vertical (internal
+// rotation) and +-1 deg about the ML axis (flexion), about the nominal position p; steps of ~10 um and ~0.03 deg.
+std::vector<Transform> movingPath(const Vec3& p) {
+    std::vector<Transform> out;
+    for (int k = 0; k < 400; ++k) {
+        const double a = 2 * SimTK::Pi * k / 400;
+        const SimTK::Rotation R(SimTK::BodyRotationSequence, 0.0349 * std::sin(a), SimTK::YAxis,
+                                0.01745 * std::sin(2 * a), SimTK::ZAxis);
+        out.emplace_back(R, p + Vec3(3e-4 * std::sin(a), 0, 3e-4 * std::cos(a) - 3e-4));
+    }
+    return out;
+}
 
 std::vector<Transform> jittered(const Vec3& p) {
     std::vector<Transform> out;
@@ -41,8 +56,8 @@ std::vector<Transform> jittered(const Vec3& p) {
 }
 
 double totalLoad(const Case& c, const Transform& X_FI) {
-    MeshOverlapWorkspace ws;
-    EfContactResult r;
+    static MeshOverlapWorkspace ws;  // results do not depend on what the cache held before
+    static EfContactResult r;
     evaluateElasticFoundation(*c.insert, *c.femur, X_FI, Transform(), ElasticFoundationOptions(), ws, r);
     return r.total.load_N;
 }
@@ -60,6 +75,7 @@ const Case& builtinCase() {
         c.femur = std::make_shared<const MeshScene>(femur);
         c.insert = std::make_shared<const MeshScene>(makeTibialInsert(TibialInsertParams()));
         c.poses = jittered(Vec3(low[0], low[1] + 5e-4, 0));
+        c.path = movingPath(Vec3(low[0], low[1] + 5e-4, 0));
         c.placement = "insert origin 0.5 mm above the femur's lowest vertex";
         return c;
     }();
@@ -92,6 +108,7 @@ const Case* dmCase() {
             (totalLoad(*c, Transform(Vec3(0, mid, 0))) > 1000 ? hi : lo) = mid;
         }
         c->poses = jittered(Vec3(0, hi, 0));
+        c->path = movingPath(Vec3(0, hi, 0));
         char buf[160];
         std::snprintf(buf, sizeof buf, "insert translated by (0, %.4f, 0) mm: total load 1 kN", 1e3 * hi);
         c->placement = buf;
@@ -115,7 +132,6 @@ void report(benchmark::State& state, const Case& c, const EfContactResult* r, in
 
 void runQuery(benchmark::State& state, const Case& c) {
     MeshOverlapOptions o;
-    o.packet_width = static_cast<int>(state.range(0));
     MeshOverlapWorkspace ws;
     std::size_t k = 0;
     for (auto _ : state) {
@@ -124,6 +140,9 @@ void runQuery(benchmark::State& state, const Case& c) {
     }
     report(state, c, nullptr, ws.candidates);
     state.counters["contacts"] = static_cast<double>(ws.overlaps.size());
+    state.counters["near_blocks"] = ws.cache.lastNearBlocks;
+    state.counters["exact_tests"] = ws.cache.lastExactTests;
+    state.counters["entries"] = [&] { double n = 0; for (auto& b : ws.cache.blocks) if (b.near) n += b.entries.size(); return n; }();
 }
 
 void runEvaluate(benchmark::State& state, const Case& c, bool linear) {
@@ -137,6 +156,27 @@ void runEvaluate(benchmark::State& state, const Case& c, bool linear) {
         benchmark::DoNotOptimize(r.total.load_N);
     }
     report(state, c, &r, r.rays);
+}
+
+// Evaluations along the moving path (cache rebuilds included, amortized), or cold (cache emptied before each).
+void runEvaluatePath(benchmark::State& state, const Case& c, bool cold) {
+    ElasticFoundationOptions o;
+    MeshOverlapWorkspace ws;
+    EfContactResult r;
+    std::size_t k = 0;
+    const auto& poses = cold ? c.poses : c.path;
+    evaluateElasticFoundation(*c.insert, *c.femur, poses[0], Transform(), o, ws, r);
+    const long long rebuilds0 = ws.cache.blockRebuilds, classes0 = ws.cache.classifications;
+    for (auto _ : state) {
+        if (cold) ws.cache.forgetLists();
+        evaluateElasticFoundation(*c.insert, *c.femur, poses[k++ % poses.size()], Transform(), o, ws, r);
+        benchmark::DoNotOptimize(r.total.load_N);
+    }
+    report(state, c, &r, r.rays);
+    state.counters["block_rebuilds_per_eval"] =
+        static_cast<double>(ws.cache.blockRebuilds - rebuilds0) / static_cast<double>(state.iterations());
+    state.counters["classifications_per_eval"] =
+        static_cast<double>(ws.cache.classifications - classes0) / static_cast<double>(state.iterations());
 }
 
 void runCalcForce(benchmark::State& state, const Case& c) {
@@ -173,6 +213,21 @@ void BM_BuiltinQuery(benchmark::State& s) { runQuery(s, builtinCase()); }
 void BM_BuiltinEvaluateLinear(benchmark::State& s) { runEvaluate(s, builtinCase(), true); }
 void BM_BuiltinEvaluateNonlinear(benchmark::State& s) { runEvaluate(s, builtinCase(), false); }
 void BM_BuiltinSimbodyCalcForce(benchmark::State& s) { runCalcForce(s, builtinCase()); }
+void BM_BuiltinEvaluateMoving(benchmark::State& s) { runEvaluatePath(s, builtinCase(), false); }
+void BM_BuiltinEvaluateCold(benchmark::State& s) { runEvaluatePath(s, builtinCase(), true); }
+void BM_BuiltinEvaluateEmbreeReference(benchmark::State& s) {
+    ElasticFoundationOptions o;
+    o.overlap_method = MeshOverlapMethod::EmbreeRays;
+    MeshOverlapWorkspace ws;
+    EfContactResult r;
+    std::size_t k = 0;
+    for (auto _ : s) {
+        evaluateElasticFoundation(*builtinCase().insert, *builtinCase().femur, builtinCase().poses[k++ & 15],
+                                  Transform(), o, ws, r);
+        benchmark::DoNotOptimize(r.total.load_N);
+    }
+    report(s, builtinCase(), &r, r.rays);
+}
 void BM_DmQuery(benchmark::State& s) {
     if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
     runQuery(s, *dmCase());
@@ -181,17 +236,46 @@ void BM_DmEvaluateLinear(benchmark::State& s) {
     if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
     runEvaluate(s, *dmCase(), true);
 }
+void BM_DmEvaluateMoving(benchmark::State& s) {
+    if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
+    runEvaluatePath(s, *dmCase(), false);
+}
+void BM_DmEvaluateCold(benchmark::State& s) {
+    if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
+    runEvaluatePath(s, *dmCase(), true);
+}
+void BM_DmEvaluateEmbreeReference(benchmark::State& s) {
+    if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
+    ElasticFoundationOptions o;
+    o.overlap_method = MeshOverlapMethod::EmbreeRays;
+    o.packet_width = 16;
+    MeshOverlapWorkspace ws;
+    EfContactResult r;
+    std::size_t k = 0;
+    for (auto _ : s) {
+        evaluateElasticFoundation(*dmCase()->insert, *dmCase()->femur, dmCase()->poses[k++ & 15], Transform(), o,
+                                  ws, r);
+        benchmark::DoNotOptimize(r.total.load_N);
+    }
+    report(s, *dmCase(), &r, r.rays);
+}
 void BM_DmSimbodyCalcForce(benchmark::State& s) {
     if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
     runCalcForce(s, *dmCase());
 }
 
-BENCHMARK(BM_BuiltinQuery)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BuiltinQuery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateLinear)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateNonlinear)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinSimbodyCalcForce)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_DmQuery)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BuiltinEvaluateMoving)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BuiltinEvaluateCold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BuiltinEvaluateEmbreeReference)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DmQuery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmEvaluateLinear)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DmEvaluateMoving)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DmEvaluateCold)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DmEvaluateEmbreeReference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmSimbodyCalcForce)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

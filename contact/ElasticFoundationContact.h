@@ -24,7 +24,11 @@ struct ElasticFoundationOptions {
     double max_proximity = 0.005;    // m
     bool linear = true;              // P = K d/h; else P = -K ln(1 - d/h) (see ElasticFoundationLaw.h)
     bool lateral_is_plus_z = true;   // right knee: z > 0 in the compartment frame is lateral; false mirrors
-    int packet_width = 1;            // Embree call, see MeshOverlapOptions
+    // How the rays are cast (see MeshOverlapOptions): the cached exact cast, or Embree rays (the reference).
+    MeshOverlapMethod overlap_method = MeshOverlapMethod::CachedExact;
+    int packet_width = 1;            // EmbreeRays only, see MeshOverlapOptions
+    double cache_margin = 3e-4;      // m, CachedExact only: list rebuild margin (no effect on results)
+    double far_margin = 2e-3;        // m, CachedExact only: far-block margin (no effect on results)
 };
 
 // One casting triangle in contact.
@@ -65,6 +69,14 @@ double foundationModulusOf(const ElasticFoundationOptions& options);
 void evaluateElasticFoundation(const MeshScene& casting, const MeshScene& target, const SimTK::Transform& X_TC,
                                const SimTK::Transform& X_TF, const ElasticFoundationOptions& options,
                                MeshOverlapWorkspace& workspace, EfContactResult& result);
+
+// The same evaluation with the results expressed in another frame A placed by X_AT (as reexpress would give them,
+// to rounding), without the intermediate copy: the query runs in T, triangle centres, normals, forces, moments
+// (about A's origin) and centres of pressure come out in A. X_TF places the compartment frame in T as above.
+void evaluateElasticFoundation(const MeshScene& casting, const MeshScene& target, const SimTK::Transform& X_TC,
+                               const SimTK::Transform& X_TF, const SimTK::Transform& X_AT,
+                               const ElasticFoundationOptions& options, MeshOverlapWorkspace& workspace,
+                               EfContactResult& result_A);
 
 // The result re-expressed in another frame A, given X_AT (points moved, vectors rotated, moments shifted to A's
 // origin). `pressure` is copied as is.

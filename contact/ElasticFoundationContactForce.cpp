@@ -39,9 +39,8 @@ void ElasticFoundationContactForce::computeInto(const SimTK::State& state) const
         matter_.getMobilizedBody(casting_.body).getBodyTransform(state) * casting_.X_BM;
     const SimTK::Transform X_GF = matter_.getMobilizedBody(compartmentBody_).getBodyTransform(state) * X_BF_;
     const SimTK::Transform X_TG = ~X_GT;
-    evaluateElasticFoundation(*casting_.scene, *target_.scene, X_TG * X_GC, X_TG * X_GF, options_, workspace_,
-                              result_T_);
-    reexpress(X_GT, result_T_, result_G_);
+    evaluateElasticFoundation(*casting_.scene, *target_.scene, X_TG * X_GC, X_TG * X_GF, X_GT, options_,
+                              workspace_, result_G_);
 }
 
 EfContactResult ElasticFoundationContactForce::evaluate(const SimTK::State& state) const {

@@ -61,7 +61,7 @@ private:
     SimTK::Transform X_BF_;
     // Scratch (one System per thread; not for concurrent use of one force).
     mutable MeshOverlapWorkspace workspace_;
-    mutable EfContactResult result_T_, result_G_;
+    mutable EfContactResult result_G_;
 };
 
 }  // namespace trochlea

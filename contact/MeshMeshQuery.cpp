@@ -224,6 +224,14 @@ void prepareCullData(const MeshScene& scene, bool asTarget, MeshCullData& data) 
     std::sort(keys.begin(), keys.end());
     data.order.resize(n);
     for (int t = 0; t < n; ++t) data.order[t] = keys[t].second;
+    data.centreOrdered_M.resize(n);
+    data.normalOrdered_M.resize(n);
+    data.areaOrdered.resize(n);
+    for (int i = 0; i < n; ++i) {
+        data.centreOrdered_M[i] = data.centre_M[data.order[i]];
+        data.normalOrdered_M[i] = data.normal_M[data.order[i]];
+        data.areaOrdered[i] = data.area[data.order[i]];
+    }
     data.blockSize = asTarget ? kTargetBlock : kCastingBlock;
     const int nb = (n + data.blockSize - 1) / data.blockSize;
     data.blockLo.assign(nb, Vec3(SimTK::Infinity));
@@ -251,6 +259,9 @@ void findMeshOverlaps(const MeshScene& casting, const MeshScene& target, const S
     if (W != 1 && W != 4 && W != 8 && W != 16) {
         throw std::invalid_argument("findMeshOverlaps: packet_width must be 1, 4, 8 or 16");
     }
+    if (!(opt.cache_margin > 0 && opt.far_margin >= opt.cache_margin && std::isfinite(opt.far_margin))) {
+        throw std::invalid_argument("findMeshOverlaps: need 0 < cache_margin <= far_margin");
+    }
     if (ws.casting.scene != &casting) {
         prepareCullData(casting, false, ws.casting);
         ws.depth.assign(casting.triangleCount(), 0.0);
@@ -259,6 +270,10 @@ void findMeshOverlaps(const MeshScene& casting, const MeshScene& target, const S
     if (ws.target.scene != &target) prepareCullData(target, true, ws.target);
     for (const TriangleOverlap& o : ws.overlaps) ws.depth[o.casting_triangle] = 0.0;  // sparse reset
     ws.overlaps.clear();
+    if (opt.method == MeshOverlapMethod::CachedExact) {
+        findMeshOverlapsCached(casting, target, X_TC, opt, ws);
+        return;
+    }
     ws.castList.clear();
     ws.targetBlocks.clear();
 

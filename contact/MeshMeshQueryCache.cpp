@@ -1,0 +1,513 @@
+// The CachedExact mesh-to-mesh ray cast: target BVH, exact ray-triangle test, per-block candidate lists with
+// anchors and margins, far/near classification of the casting blocks (see MeshMeshQueryCache.h for the proof).
+#include "contact/MeshMeshQueryCache.h"
+
+#include "contact/MeshMeshQuery.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace trochlea {
+
+using SimTK::Transform;
+using SimTK::Vec3;
+
+namespace {
+
+constexpr int kLeafSize = 4;
+// Absolute slack (m) added to every margin comparison: covers the rounding of positions (~1e-17 m), of the
+// motion bound and of the gap bounds (float storage is rounded down separately) and the edge tolerance.
+constexpr double kSlack = 1e-10;
+
+bool boxesOverlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi, double grow) {
+    for (int k = 0; k < 3; ++k) {
+        if (alo[k] > bhi[k] + grow || blo[k] - grow > ahi[k]) return false;
+    }
+    return true;
+}
+
+// A segment o + s dir, s in [s0, s1], with the reciprocals of its direction's components (for slab tests).
+struct Segment {
+    Vec3 o, dir, inv;
+    double s0, s1;
+    Segment(const Vec3& o_, const Vec3& dir_, double lo, double hi) : o(o_), dir(dir_), s0(lo), s1(hi) {
+        for (int k = 0; k < 3; ++k) inv[k] = dir[k] != 0 ? 1.0 / dir[k] : 0.0;
+    }
+};
+
+// Whether the segment meets box [lo, hi] grown by `grow` (slab test).
+bool segmentMeetsBox(const Segment& g, const Vec3& lo, const Vec3& hi, double grow) {
+    double s0 = g.s0, s1 = g.s1;
+    for (int k = 0; k < 3; ++k) {
+        const double a = lo[k] - grow, b = hi[k] + grow;
+        if (g.dir[k] == 0) {
+            if (g.o[k] < a || g.o[k] > b) return false;
+            continue;
+        }
+        double t0 = (a - g.o[k]) * g.inv[k], t1 = (b - g.o[k]) * g.inv[k];
+        if (t0 > t1) std::swap(t0, t1);
+        s0 = std::max(s0, t0);
+        s1 = std::min(s1, t1);
+        if (s0 > s1) return false;
+    }
+    return true;
+}
+
+// AABB in frame A of box [lo, hi] given in frame B (exact for the box's corners up to rounding).
+void movedBox(const Transform& X_AB, const Vec3& lo, const Vec3& hi, Vec3& outLo, Vec3& outHi) {
+    const Vec3 mid = X_AB * (0.5 * (lo + hi));
+    const Vec3 half = 0.5 * (hi - lo);
+    const SimTK::Mat33& R = X_AB.R().asMat33();
+    for (int i = 0; i < 3; ++i) {
+        const double e = std::abs(R(i, 0)) * half[0] + std::abs(R(i, 1)) * half[1] + std::abs(R(i, 2)) * half[2];
+        outLo[i] = mid[i] - e;
+        outHi[i] = mid[i] + e;
+    }
+}
+
+// Frobenius norm of R1 - R0 (>= its 2-norm: |(R1 - R0) v| <= this |v| for every v).
+double rotationChange(const SimTK::Rotation& R1, const SimTK::Rotation& R0) {
+    const SimTK::Mat33& A = R1.asMat33();
+    const SimTK::Mat33& B = R0.asMat33();
+    double s = 0;
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+            const double d = A(i, j) - B(i, j);
+            s += d * d;
+        }
+    }
+    return std::sqrt(s);
+}
+
+// Upper bound of how far any point within `radius` of centre_C has moved between poses X0 and X1 (m).
+double motionBound(const Transform& X1, const Transform& X0, const Vec3& centre_C, double radius) {
+    const Vec3 moved = X1 * centre_C - X0 * centre_C;
+    return moved.norm() + rotationChange(X1.R(), X0.R()) * radius;
+}
+
+float roundedDown(double x) {
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) > x) f = std::nextafter(f, 0.0f);
+    return f;
+}
+
+// The anchor slot for the pose X_TC of the current call: the one made earlier in this call, else a free or new
+// slot (at most one new anchor per call).
+int anchorFor(const Transform& X_TC, MeshRayCache& cache) {
+    if (cache.callAnchor >= 0) return cache.callAnchor;
+    int slot = -1;
+    for (int a = 0; a < static_cast<int>(cache.anchors.size()); ++a) {
+        if (cache.anchors[a].users == 0) {
+            slot = a;
+            break;
+        }
+    }
+    if (slot < 0) {
+        slot = static_cast<int>(cache.anchors.size());
+        cache.anchors.emplace_back();
+    }
+    MeshRayCache::Anchor& an = cache.anchors[slot];
+    an.X_TC = X_TC;
+    an.users = 0;
+    an.stamp = cache.calls;  // motion terms for this call: none
+    an.dR = SimTK::Mat33(0);
+    an.dp = Vec3(0);
+    an.dRnorm = 0;
+    an.allMoved = 0;
+    cache.callAnchor = slot;
+    return slot;
+}
+
+// Brings anchor a's motion terms up to date for the pose X_TC of the current call.
+const MeshRayCache::Anchor& anchorMotion(const Transform& X_TC, int a, MeshRayCache& cache) {
+    MeshRayCache::Anchor& an = cache.anchors[a];
+    if (an.stamp == cache.calls) return an;
+    an.stamp = cache.calls;
+    an.dR = X_TC.R().asMat33() - an.X_TC.R().asMat33();
+    an.dp = X_TC.p() - an.X_TC.p();
+    an.dRnorm = rotationChange(X_TC.R(), an.X_TC.R());
+    an.allMoved = (an.dR * cache.allCentre_C + an.dp).norm() + an.dRnorm * cache.allRadius;
+    return an;
+}
+
+// Whether the segment o + s dir, s in [lo, hi], meets the prism of triangle T grown by r (|plane distance| <= r,
+// every edge distance <= r): the parameter interval clipped by the five linear constraints. A cheap filter
+// before segmentTriangleGap (the gap is <= r exactly when this holds, up to rounding).
+bool segmentMeetsPrism(const RayTargetTriangle& T, const Vec3& o, const Vec3& dir, double lo, double hi, double r) {
+    double alpha[4], beta[4];
+    alpha[0] = SimTK::dot(T.n, o - T.a);
+    beta[0] = SimTK::dot(T.n, dir);
+    for (int i = 0; i < 3; ++i) {
+        alpha[1 + i] = SimTK::dot(T.u[i], o) - T.w[i];
+        beta[1 + i] = SimTK::dot(T.u[i], dir);
+    }
+    // -r <= alpha0 + beta0 s <= r, and alpha_i + beta_i s <= r.
+    auto clip = [&](double a, double bta) {  // a + bta s <= r
+        if (bta == 0) return a <= r;
+        const double s = (r - a) / bta;
+        if (bta > 0) hi = std::min(hi, s); else lo = std::max(lo, s);
+        return lo <= hi;
+    };
+    return clip(alpha[0], beta[0]) && clip(-alpha[0], -beta[0]) && clip(alpha[1], beta[1]) &&
+           clip(alpha[2], beta[2]) && clip(alpha[3], beta[3]);
+}
+
+int buildNode(TargetBvh& bvh, int first, int count) {
+    const int index = static_cast<int>(bvh.nodes.size());
+    bvh.nodes.emplace_back();
+    Vec3 lo(SimTK::Infinity), hi(-SimTK::Infinity);
+    for (int i = first; i < first + count; ++i) {
+        const MeshScene::Triangle& T = bvh.scene->triangle(bvh.order[i]);
+        for (const Vec3* v : {&T.a, &T.b, &T.c}) {
+            for (int k = 0; k < 3; ++k) {
+                lo[k] = std::min(lo[k], (*v)[k]);
+                hi[k] = std::max(hi[k], (*v)[k]);
+            }
+        }
+    }
+    bvh.nodes[index].lo = lo;
+    bvh.nodes[index].hi = hi;
+    if (count <= kLeafSize) {
+        bvh.nodes[index].first = first;
+        bvh.nodes[index].count = count;
+        return index;
+    }
+    const int half = count / 2;
+    buildNode(bvh, first, half);
+    const int right = buildNode(bvh, first + half, count - half);
+    bvh.nodes[index].right = right;
+    return index;
+}
+
+// The per-block data of the casting mesh for one proximity range: bounds of the segments c - s n, s in [lo, hi]
+// (both ends of every non-degenerate triangle's segment), in C.
+void prepareBlocks(const MeshCullData& cd, double lo, double hi, MeshRayCache& cache) {
+    const int n = static_cast<int>(cd.order.size());
+    cache.blockSize = cd.blockSize;
+    const int nb = (n + cd.blockSize - 1) / cd.blockSize;
+    cache.hullLo_C.assign(nb, Vec3(SimTK::Infinity));
+    cache.hullHi_C.assign(nb, Vec3(-SimTK::Infinity));
+    cache.centre_C.assign(nb, Vec3(0));
+    cache.radius.assign(nb, 0.0);
+    Vec3 allLo(SimTK::Infinity), allHi(-SimTK::Infinity);
+    for (int i = 0; i < n; ++i) {
+        const int b = i / cd.blockSize, t = cd.order[i];
+        if (cd.normal_M[t] == Vec3(0)) continue;
+        for (double s : {lo, hi}) {
+            const Vec3 p = cd.centre_M[t] - s * cd.normal_M[t];
+            for (int k = 0; k < 3; ++k) {
+                cache.hullLo_C[b][k] = std::min(cache.hullLo_C[b][k], p[k]);
+                cache.hullHi_C[b][k] = std::max(cache.hullHi_C[b][k], p[k]);
+                allLo[k] = std::min(allLo[k], p[k]);
+                allHi[k] = std::max(allHi[k], p[k]);
+            }
+        }
+    }
+    for (int b = 0; b < nb; ++b) {
+        if (!(cache.hullLo_C[b][0] <= cache.hullHi_C[b][0])) {  // only degenerate triangles: never casts
+            cache.hullLo_C[b] = cache.hullHi_C[b] = Vec3(0);
+        }
+        cache.centre_C[b] = 0.5 * (cache.hullLo_C[b] + cache.hullHi_C[b]);
+        cache.radius[b] = 0.5 * (cache.hullHi_C[b] - cache.hullLo_C[b]).norm() * (1 + 1e-12);
+    }
+    if (!(allLo[0] <= allHi[0])) allLo = allHi = Vec3(0);
+    cache.allCentre_C = 0.5 * (allLo + allHi);
+    cache.allRadius = 0.5 * (allHi - allLo).norm() * (1 + 1e-12);
+    cache.blocks.resize(nb);
+    for (MeshRayCache::Block& blk : cache.blocks) {
+        blk.near = false;
+        blk.anchor = -1;
+    }
+    cache.anchors.clear();
+    cache.classified = false;
+}
+
+// Rebuilds block b's candidate lists at pose X_TC: per triangle every target triangle whose gap to the segment is
+// at most margin + kSlack, sorted by (gap, index).
+void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayCache& cache) {
+    MeshRayCache::Block& blk = cache.blocks[b];
+    if (blk.anchor >= 0) --cache.anchors[blk.anchor].users;
+    blk.anchor = anchorFor(X_TC, cache);
+    ++cache.anchors[blk.anchor].users;
+    const int n = static_cast<int>(cd.order.size());
+    const int begin = b * cache.blockSize, end = std::min(n, begin + cache.blockSize);
+    blk.start.resize(end - begin + 1);
+    blk.entries.clear();
+    const TargetBvh& bvh = cache.bvh;
+    const double reach = cache.margin + kSlack;
+    // The target leaves near the block's segments (their bounds in T, grown by the reach), gathered once.
+    Vec3 hullLo, hullHi;
+    movedBox(X_TC, cache.hullLo_C[b], cache.hullHi_C[b], hullLo, hullHi);
+    bvh.leavesNear(hullLo, hullHi, reach + kSlack, cache.leafScratch);
+    for (int i = begin; i < end; ++i) {
+        blk.start[i - begin] = static_cast<int>(blk.entries.size());
+        const int t = cd.order[i];
+        if (cd.normal_M[t] == Vec3(0) || cache.leafScratch.empty()) continue;
+        const Vec3 o = X_TC * cd.centre_M[t], dir = -(X_TC.R() * cd.normal_M[t]);
+        const Segment seg(o, dir, cache.lo, cache.hi);
+        const auto first = blk.entries.size();
+        for (int leaf : cache.leafScratch) {
+            const TargetBvh::Node& node = bvh.nodes[leaf];
+            if (!segmentMeetsBox(seg, node.lo, node.hi, reach + kSlack)) continue;
+            for (int j = node.first; j < node.first + node.count; ++j) {
+                const int k = bvh.order[j];
+                const RayTargetTriangle& T = bvh.tri[k];
+                if (T.n == Vec3(0) || !segmentMeetsPrism(T, o, dir, cache.lo, cache.hi, reach + kSlack)) continue;
+                const double gap = segmentTriangleGap(T, o, dir, cache.lo, cache.hi);
+                if (gap <= reach) blk.entries.push_back({k, roundedDown(std::max(0.0, gap - kSlack))});
+            }
+        }
+        std::sort(blk.entries.begin() + first, blk.entries.end(),
+                  [](const MeshRayCache::Entry& x, const MeshRayCache::Entry& y) {
+                      return x.gap != y.gap ? x.gap < y.gap : x.target < y.target;
+                  });
+    }
+    blk.start[end - begin] = static_cast<int>(blk.entries.size());
+    blk.minGap = SimTK::Infinity;
+    for (const MeshRayCache::Entry& e : blk.entries) blk.minGap = std::min(blk.minGap, e.gap);
+    // Valid while the segments move by less than the margin; a block without entries also while they move by
+    // less than the distance from their bounds to the nearest target leaf box (capped at the far margin).
+    blk.validFor = cache.margin;
+    if (blk.entries.empty()) {
+        blk.validFor = std::max(cache.margin, bvh.boxClearance(hullLo, hullHi, cache.farMargin) - kSlack);
+    }
+    blk.near = true;
+    ++cache.blockRebuilds;
+}
+
+// Motion bound of block b's segment points since its anchor (m).
+double blockMotion(const Transform& X_TC, int b, MeshRayCache& cache) {
+    const MeshRayCache::Anchor& an = anchorMotion(X_TC, cache.blocks[b].anchor, cache);
+    return (an.dR * cache.centre_C[b] + an.dp).norm() + an.dRnorm * cache.radius[b];
+}
+
+// Far/near classification of every block at X_TC: near blocks get lists (kept if they already had valid ones).
+void classify(const MeshCullData& cd, const Transform& X_TC, MeshRayCache& cache) {
+    const int nb = static_cast<int>(cache.blocks.size());
+    for (int b = 0; b < nb; ++b) {
+        MeshRayCache::Block& blk = cache.blocks[b];
+        Vec3 lo, hi;
+        movedBox(X_TC, cache.hullLo_C[b], cache.hullHi_C[b], lo, hi);
+        const bool near = cache.bvh.anyLeafOverlaps(lo, hi, cache.farMargin + kSlack);
+        if (!near) {
+            blk.near = false;
+            if (blk.anchor >= 0) --cache.anchors[blk.anchor].users;
+            blk.anchor = -1;
+        } else if (!blk.near || !(blockMotion(X_TC, b, cache) < blk.validFor)) {
+            rebuildBlock(cd, X_TC, b, cache);
+        }
+    }
+    cache.classified = true;
+    cache.X_TC_classified = X_TC;
+    ++cache.classifications;
+}
+
+}  // namespace
+
+RayTargetTriangle prepareRayTarget(const MeshScene::Triangle& t) {
+    RayTargetTriangle r;
+    r.a = t.a;
+    r.n = t.n;
+    if (t.n == Vec3(0)) return r;
+    const Vec3 v[3] = {t.a, t.b, t.c};
+    for (int i = 0; i < 3; ++i) {
+        const Vec3 e = v[(i + 1) % 3] - v[i];
+        const Vec3 u = SimTK::cross(e, t.n);
+        const double len = u.norm();
+        if (!(len > 0)) {  // cannot happen with a nonzero normal; keep the triangle unhittable if it does
+            r.n = Vec3(0);
+            return r;
+        }
+        r.u[i] = u / len;
+        r.w[i] = SimTK::dot(r.u[i], v[i]);
+    }
+    return r;
+}
+
+double segmentTriangleGap(const RayTargetTriangle& T, const Vec3& o, const Vec3& dir, double lo, double hi) {
+    // G(s) = max_j (alpha_j + beta_j s) over the plane distance (both signs) and the three edge distances: a
+    // convex piecewise-linear function whose minimum over [lo, hi] lies at an end or where two lines cross.
+    double alpha[5], beta[5];
+    alpha[0] = SimTK::dot(T.n, o - T.a);
+    beta[0] = SimTK::dot(T.n, dir);
+    alpha[1] = -alpha[0];
+    beta[1] = -beta[0];
+    for (int i = 0; i < 3; ++i) {
+        alpha[2 + i] = SimTK::dot(T.u[i], o) - T.w[i];
+        beta[2 + i] = SimTK::dot(T.u[i], dir);
+    }
+    auto G = [&](double s) {
+        double g = alpha[0] + beta[0] * s;
+        for (int j = 1; j < 5; ++j) g = std::max(g, alpha[j] + beta[j] * s);
+        return g;
+    };
+    double best = std::min(G(lo), G(hi));
+    for (int j = 0; j < 5; ++j) {
+        for (int l = j + 1; l < 5; ++l) {
+            if (beta[j] == beta[l]) continue;
+            const double s = (alpha[l] - alpha[j]) / (beta[j] - beta[l]);
+            if (s > lo && s < hi) best = std::min(best, G(s));
+        }
+    }
+    return std::max(0.0, best);
+}
+
+void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrder) {
+    scene = &target;
+    order = mortonOrder;
+    tri.resize(target.triangleCount());
+    for (int t = 0; t < target.triangleCount(); ++t) tri[t] = prepareRayTarget(target.triangle(t));
+    nodes.clear();
+    nodes.reserve(2 * (order.size() / kLeafSize + 1));
+    if (!order.empty()) buildNode(*this, 0, static_cast<int>(order.size()));
+}
+
+bool TargetBvh::anyLeafOverlaps(const Vec3& lo, const Vec3& hi, double grow) const {
+    if (nodes.empty()) return false;
+    int stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const int i = stack[--top];
+        const Node& node = nodes[i];
+        if (!boxesOverlap(lo, hi, node.lo, node.hi, grow)) continue;
+        if (node.count > 0) return true;
+        stack[top++] = node.right;
+        stack[top++] = i + 1;
+    }
+    return false;
+}
+
+void TargetBvh::leavesNear(const Vec3& lo, const Vec3& hi, double grow, std::vector<int>& leaves) const {
+    leaves.clear();
+    if (nodes.empty()) return;
+    int stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const int i = stack[--top];
+        const Node& node = nodes[i];
+        if (!boxesOverlap(lo, hi, node.lo, node.hi, grow)) continue;
+        if (node.count > 0) {
+            leaves.push_back(i);
+            continue;
+        }
+        stack[top++] = node.right;
+        stack[top++] = i + 1;
+    }
+}
+
+double TargetBvh::boxClearance(const Vec3& lo, const Vec3& hi, double cap) const {
+    auto distance = [&](const Node& node) {
+        double s = 0;
+        for (int k = 0; k < 3; ++k) {
+            const double g = std::max({0.0, node.lo[k] - hi[k], lo[k] - node.hi[k]});
+            s += g * g;
+        }
+        return std::sqrt(s);
+    };
+    double best = cap;
+    if (nodes.empty()) return best;
+    int stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const int i = stack[--top];
+        const Node& node = nodes[i];
+        const double d = distance(node);
+        if (d >= best) continue;
+        if (node.count > 0) {
+            best = d;
+            continue;
+        }
+        stack[top++] = node.right;
+        stack[top++] = i + 1;
+    }
+    return best;
+}
+
+void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, const Transform& X_TC,
+                            const MeshOverlapOptions& opt, MeshOverlapWorkspace& ws) {
+    MeshRayCache& cache = ws.cache;
+    const MeshCullData& cd = ws.casting;
+    if (cache.target != &target) {
+        cache.bvh.build(target, ws.target.order);
+        cache.target = &target;
+        cache.casting = nullptr;
+    }
+    if (cache.casting != &casting || cache.lo != opt.min_proximity || cache.hi != opt.max_proximity ||
+        cache.margin != opt.cache_margin || cache.farMargin != opt.far_margin) {
+        cache.casting = &casting;
+        cache.lo = opt.min_proximity;
+        cache.hi = opt.max_proximity;
+        cache.margin = opt.cache_margin;
+        cache.farMargin = opt.far_margin;
+        prepareBlocks(cd, cache.lo, cache.hi, cache);
+    }
+    ++cache.calls;
+    cache.callAnchor = -1;
+    if (!cache.classified ||
+        !(motionBound(X_TC, cache.X_TC_classified, cache.allCentre_C, cache.allRadius) < cache.farMargin)) {
+        classify(cd, X_TC, cache);
+    }
+    const std::vector<RayTargetTriangle>& tri = cache.bvh.tri;
+    const int n = static_cast<int>(cd.order.size());
+    int tested = 0, nearBlocks = 0, tests = 0;
+    for (int b = 0; b < static_cast<int>(cache.blocks.size()); ++b) {
+        MeshRayCache::Block& blk = cache.blocks[b];
+        if (!blk.near) continue;
+        ++nearBlocks;
+        // Cheap first: the bound over the whole casting mesh; per block only where it decides something.
+        const double allMoved = anchorMotion(X_TC, blk.anchor, cache).allMoved;
+        double moved = allMoved;
+        if (allMoved < blk.validFor) {
+            if (static_cast<double>(blk.minGap) > allMoved + kSlack) continue;  // valid, nothing to test
+            moved = blockMotion(X_TC, b, cache);
+        } else {
+            moved = blockMotion(X_TC, b, cache);
+            if (!(moved < blk.validFor)) {
+                rebuildBlock(cd, X_TC, b, cache);
+                moved = 0;
+            }
+            if (static_cast<double>(blk.minGap) > moved + kSlack) continue;
+        }
+        const double reach = moved + kSlack;  // test every entry whose gap bound is within the motion
+        const int begin = b * cache.blockSize, end = std::min(n, begin + cache.blockSize);
+        for (int i = begin; i < end; ++i) {
+            const int e0 = blk.start[i - begin], e1 = blk.start[i - begin + 1];
+            if (e0 == e1 || static_cast<double>(blk.entries[e0].gap) > reach) continue;
+            const Vec3 o = X_TC * cd.centreOrdered_M[i], dir = -(X_TC.R() * cd.normalOrdered_M[i]);
+            ++tested;
+            int bestK = -1;
+            double bestD = SimTK::Infinity;
+            for (int e = e0; e < e1; ++e) {
+                const MeshRayCache::Entry& en = blk.entries[e];
+                if (static_cast<double>(en.gap) > reach) break;  // sorted by gap
+                ++tests;
+                double d;
+                if (!exactRayHit(tri[en.target], o, dir, cache.lo, cache.hi, d)) continue;
+                if (d < bestD || (d == bestD && en.target < bestK)) {
+                    bestD = d;
+                    bestK = en.target;
+                }
+            }
+            if (bestK < 0) continue;
+            const int t = cd.order[i];
+            TriangleOverlap ov;
+            ov.casting_triangle = t;
+            ov.casting_position = i;
+            ov.target_triangle = bestK;
+            ov.depth = bestD;
+            ov.hit_point_T = o + bestD * dir;
+            ov.hit_normal_T = tri[bestK].n;
+            ws.overlaps.push_back(ov);
+            ws.depth[t] = bestD;
+        }
+    }
+    ws.candidates = tested;
+    cache.lastNearBlocks = nearBlocks;
+    cache.lastExactTests = tests;
+}
+
+}  // namespace trochlea

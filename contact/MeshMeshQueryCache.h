@@ -1,0 +1,137 @@
+// The exact cached ray cast of the mesh-to-mesh overlap query: a BVH over the target triangles, a double-precision
+// ray-triangle test, and per casting triangle the list of target triangles its ray segment came within a margin of
+// at an anchor pose, each with a lower bound of that distance. Lengths in m; casting mesh frame C, target frame T.
+//
+// Why the cache is exact. A casting triangle's ray segment is P(s) = X_TC (c - s n), s in [min, max] proximity.
+// If the relative pose moves from the anchor X0 to X1 and every point of the casting block's segments moves by at
+// most delta < margin, a target triangle k that the new segment hits lies within delta of the old segment, so its
+// recorded gap lower bound (see segmentTriangleGap) is <= delta, and k is in the list and gets tested. Triangles
+// outside every list (gap > margin at the anchor) cannot be hit. Blocks with no target triangle within far_margin
+// at the classification pose get no lists at all while the whole casting mesh has moved by less than far_margin.
+// The answer for each ray is the nearest accepted hit among all target triangles (ties: the lower index), so it
+// does not depend on which superset of candidates was tested: a warm cache and a cold one give identical bits.
+#pragma once
+
+#include "contact/MeshScene.h"
+
+#include <SimTKcommon.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace trochlea {
+
+// A target triangle prepared for the exact test (frame T, m): vertex a, unit normal n (zero: degenerate, never
+// hit), and per edge i the unit in-plane outward normal u[i] with offset w[i], so that u[i].x - w[i] is the
+// signed distance of x beyond edge i's line (<= 0 on the triangle's side).
+struct RayTargetTriangle {
+    SimTK::Vec3 a{0}, n{0};
+    SimTK::Vec3 u[3] = {SimTK::Vec3(0), SimTK::Vec3(0), SimTK::Vec3(0)};
+    double w[3] = {0, 0, 0};
+};
+RayTargetTriangle prepareRayTarget(const MeshScene::Triangle& t);
+
+// Absolute tolerance (m) of the inside test: a hit up to this far beyond an edge counts, so that a ray through a
+// shared edge is never lost between its two triangles.
+constexpr double kRayEdgeTolerance = 1e-12;
+
+// The exact test: the ray o + s dir (dir unit, frame T) hits triangle T from its inner side (n.dir > 0: the
+// target faces the casting triangle), at a depth s = n.(a - o)/(n.dir) within [lo, hi], inside the triangle
+// (within kRayEdgeTolerance). Sets depth and returns true on a hit.
+inline bool exactRayHit(const RayTargetTriangle& T, const SimTK::Vec3& o, const SimTK::Vec3& dir, double lo,
+                        double hi, double& depth) {
+    const double denom = SimTK::dot(T.n, dir);
+    if (!(denom > 0)) return false;
+    const double d = SimTK::dot(T.n, T.a - o) / denom;
+    if (d < lo || d > hi) return false;
+    const SimTK::Vec3 p = o + d * dir;
+    for (int i = 0; i < 3; ++i) {
+        if (SimTK::dot(T.u[i], p) - T.w[i] > kRayEdgeTolerance) return false;
+    }
+    depth = d;
+    return true;
+}
+
+// A lower bound (m, >= 0) of the distance between the segment o + s dir, s in [lo, hi], and triangle T: the
+// smallest r for which the segment meets the prism |n.(x - a)| <= r, u[i].x - w[i] <= r, which contains every
+// point within r of the triangle. Zero when the segment passes through the triangle.
+double segmentTriangleGap(const RayTargetTriangle& T, const SimTK::Vec3& o, const SimTK::Vec3& dir, double lo,
+                          double hi);
+
+// A bounding volume hierarchy over a target mesh's triangles (axis-aligned boxes of their vertices, frame T).
+struct TargetBvh {
+    struct Node {
+        SimTK::Vec3 lo, hi;
+        int first = 0, count = 0;  // leaf: triangles order[first, first + count)
+        int right = -1;            // inner node: children at (this + 1) and right
+    };
+    const MeshScene* scene = nullptr;
+    std::vector<Node> nodes;
+    std::vector<int> order;
+    std::vector<RayTargetTriangle> tri;  // by triangle index
+
+    void build(const MeshScene& target, const std::vector<int>& mortonOrder);
+    // True if some leaf box, grown by `grow`, overlaps box [lo, hi].
+    bool anyLeafOverlaps(const SimTK::Vec3& lo, const SimTK::Vec3& hi, double grow) const;
+    // The leaf nodes whose boxes, grown by `grow`, overlap box [lo, hi] (node indices, into `leaves`).
+    void leavesNear(const SimTK::Vec3& lo, const SimTK::Vec3& hi, double grow, std::vector<int>& leaves) const;
+    // Euclidean distance from box [lo, hi] to the nearest leaf box, or `cap` if that is nearer (a lower bound of
+    // the distance from anything in the box to any target triangle).
+    double boxClearance(const SimTK::Vec3& lo, const SimTK::Vec3& hi, double cap) const;
+};
+
+// Cached candidate lists for one (casting, target) pair and one set of options; lives in MeshOverlapWorkspace.
+struct MeshRayCache {
+    struct Entry {
+        std::int32_t target;
+        float gap;  // lower bound of the anchor segment's distance to the target triangle, m, rounded down
+    };
+    // A pose at which some blocks' lists were built, shared by them; motion since then is computed once per call.
+    struct Anchor {
+        SimTK::Transform X_TC;
+        int users = 0;
+        long long stamp = -1;     // call for which the motion below was computed
+        SimTK::Mat33 dR;          // R_now - R_anchor
+        SimTK::Vec3 dp;           // p_now - p_anchor
+        double dRnorm = 0;        // Frobenius norm of dR
+        double allMoved = 0;      // motion bound of every casting segment point since the anchor
+    };
+    struct Block {
+        bool near = false;
+        int anchor = -1;             // index into anchors
+        float minGap = 0;            // smallest gap of its entries (+inf if none), rounded down
+        double validFor = 0;         // m: the lists hold while the block's segments move by less than this
+        std::vector<int> start;      // per triangle of the block: entries[start[i], start[i + 1])
+        std::vector<Entry> entries;  // per triangle sorted by (gap, target)
+    };
+
+    // What the cache was built for; any change rebuilds it from scratch.
+    const MeshScene* casting = nullptr;
+    const MeshScene* target = nullptr;
+    double lo = 0, hi = 0, margin = 0, farMargin = 0;
+
+    TargetBvh bvh;
+    int blockSize = 0;
+    std::vector<SimTK::Vec3> hullLo_C, hullHi_C, centre_C;  // per casting block: bounds of its segments (C)
+    std::vector<double> radius;                             // per block: segments within radius of centre_C
+    SimTK::Vec3 allCentre_C{0};
+    double allRadius = 0;
+
+    bool classified = false;
+    SimTK::Transform X_TC_classified;
+    std::vector<Block> blocks;
+    std::vector<Anchor> anchors;  // slots with users == 0 are free
+    long long calls = 0;
+    int callAnchor = -1;  // anchor made in the current call, if any
+    std::vector<int> leafScratch;
+
+    // Counters (diagnostics, not results): block list rebuilds and far/near classifications since construction;
+    // near blocks and exact ray-triangle tests of the last call.
+    long long blockRebuilds = 0, classifications = 0;
+    int lastNearBlocks = 0, lastExactTests = 0;
+
+    // Forgets every list and classification (the next call is cold); the target BVH is kept.
+    void forgetLists() { casting = nullptr; }
+};
+
+}  // namespace trochlea
