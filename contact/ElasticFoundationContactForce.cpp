@@ -24,6 +24,9 @@ ElasticFoundationContactForce::ElasticFoundationContactForce(const SimTK::Simbod
     if (!(options_.min_proximity >= 0 && options_.max_proximity > options_.min_proximity)) {
         throw std::invalid_argument("ElasticFoundationContactForce: need 0 <= min_proximity < max_proximity");
     }
+    if (!(options_.cache_margin > 0 && options_.far_margin >= options_.cache_margin)) {
+        throw std::invalid_argument("ElasticFoundationContactForce: need 0 < cache_margin <= far_margin");
+    }
     castingIsFirst_ = casting == EfCasting::First ||
                       (casting == EfCasting::FewerTriangles &&
                        first.scene->triangleCount() <= second.scene->triangleCount());

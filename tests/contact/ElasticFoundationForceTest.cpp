@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 namespace trochlea {
 namespace {
@@ -123,6 +124,95 @@ TEST(ElasticFoundationForce, EnergyGradientMatchesForce) {
     energyAt(d, &fz);
     const double dEdd = (energyAt(d + h, nullptr) - energyAt(d - h, nullptr)) / (2 * h);
     EXPECT_NEAR(dEdd, fz, 0.01 * fz);  // deeper costs energy: dE/dd = F (the force resists the approach)
+}
+
+// A free body carrying the casting mesh (placed in it by X_BC) dropped under gravity (-z) from a height onto a
+// plate fixed in ground facing +z at z = 0; no damping anywhere. Integrates with Runge-Kutta-Merson (error-
+// controlled explicit, accuracy 1e-9: the contact is stiff only during ~1 ms) and samples the total energy
+// (kinetic + gravity + elastic foundation) every 0.05 ms until tEnd, or until the first sample out of contact after
+// the bounce. Returns the samples and the body's lowest z.
+struct Bounce {
+    std::vector<double> energy;
+    std::vector<bool> inContact;
+    double minZ = SimTK::Infinity, finalVz = 0, maxLateral = 0, maxAngle = 0;
+};
+Bounce dropOnPlate(std::shared_ptr<const MeshScene> casting, const Transform& X_BC, double z0, double vz0,
+                   double tEnd, const ElasticFoundationOptions& o) {
+    auto plate = std::make_shared<const MeshScene>(test::flatGrid(0.03, 12));
+    Rig rig(plate, Transform(), casting, X_BC, o);
+    SimTK::Force::Gravity(rig.forces, rig.matter, SimTK::UnitVec3(0, 0, -1), 9.81);
+    rig.system.realizeTopology();
+    SimTK::State s = rig.system.getDefaultState();
+    rig.body.setQToFitTranslation(s, Vec3(0, 0, z0));
+    rig.body.setUToFitLinearVelocity(s, Vec3(0, 0, vz0));
+    SimTK::RungeKuttaMersonIntegrator integ(rig.system);
+    integ.setAccuracy(1e-9);
+    SimTK::TimeStepper ts(rig.system, integ);
+    ts.initialize(s);
+    Bounce b;
+    for (double t = 0; t <= tEnd + 1e-12; t += 5e-5) {
+        if (t > 0) ts.stepTo(t);
+        const SimTK::State& st = integ.getState();
+        rig.system.realize(st, SimTK::Stage::Dynamics);
+        b.energy.push_back(rig.system.calcEnergy(st));
+        b.inContact.push_back(rig.contact->lastResult().total.triangles > 0);
+        const Transform X_GB = rig.body.getBodyTransform(st);
+        b.minZ = std::min(b.minZ, X_GB.p()[2]);
+        b.maxLateral = std::max(b.maxLateral, std::hypot(X_GB.p()[0], X_GB.p()[1]));
+        b.maxAngle = std::max(b.maxAngle, X_GB.R().convertRotationToAngleAxis()[0]);
+        b.finalVz = rig.body.getBodyOriginVelocity(st)[2];
+        if (b.inContact.size() > 1 && !b.inContact.back() && b.inContact[b.inContact.size() - 2]) break;
+    }
+    return b;
+}
+
+// A flat block (20 x 20 mm face, every triangle parallel to the plate) bouncing on the plate: the foundation's
+// energy is then the exact potential of its force, so the total energy stays constant through the bounce, within
+// the integrator's tolerance, and the block comes back up at the speed it hit.
+TEST(ElasticFoundationForce, FlatBlockBounceConservesEnergy) {
+    auto block = std::make_shared<const MeshScene>(test::flatGrid(0.01, 10));
+    const Transform X_BC(Rotation(SimTK::Pi, SimTK::XAxis), Vec3(0));  // face normal -z, at the body origin
+    const Bounce b = dropOnPlate(block, X_BC, 1e-3, -0.2, 0.01, ElasticFoundationOptions());
+    const double E0 = b.energy.front();
+    double drift = 0;
+    int contactSamples = 0;
+    for (std::size_t k = 0; k < b.energy.size(); ++k) {
+        drift = std::max(drift, std::abs(b.energy[k] - E0));
+        contactSamples += b.inContact[k];
+    }
+    const double v0 = std::sqrt(0.2 * 0.2 + 2 * 9.81 * 1e-3);  // impact speed; kinetic energy 0.5 v0^2 (1 kg)
+    std::printf("flat block: lowest z %.3f um, %d samples in contact, energy drift %.3e J of %.3e J kinetic\n",
+                1e6 * b.minZ, contactSamples, drift, 0.5 * v0 * v0);
+    ASSERT_LT(b.minZ, -1e-5);         // it did press into the foundation (~84 um by k = K A / h)
+    ASSERT_GT(contactSamples, 5);
+    EXPECT_GT(b.finalVz, 0.0);        // and came back up
+    EXPECT_LT(drift, 1e-6 * 0.5 * v0 * v0);
+    EXPECT_LT(b.maxLateral, 1e-9);    // symmetric: no sideways drift, no tilt
+    EXPECT_LT(b.maxAngle, 1e-7);
+}
+
+// A sphere (R 20 mm) bouncing: triangles enter and leave contact one by one and their rays follow the sphere's
+// normals, so the foundation energy is the potential only to the discretization; but the force depends on the
+// position only, so after the bounce (out of contact again) the total energy is what it was before.
+TEST(ElasticFoundationForce, SphereBounceReturnsItsEnergy) {
+    const double R = 0.02;
+    auto sphere = std::make_shared<const MeshScene>(
+        test::spherePatch(R, SimTK::Pi / 2 - 0.15, SimTK::Pi / 2 + 0.15, 60, -0.15, 0.15, 60));
+    const Transform X_BC(Rotation(SimTK::Pi / 2, SimTK::YAxis), Vec3(0));  // patch centre (+x) turned to -z
+    // Impact at 0.06 m/s: ~0.15 mm deep (E = pi K R d^3 / (3 h)), contact radius ~2.4 mm, inside the patch.
+    const Bounce b = dropOnPlate(sphere, X_BC, R + 1e-4, -0.03, 0.05, ElasticFoundationOptions());
+    ASSERT_FALSE(b.inContact.front());
+    ASSERT_FALSE(b.inContact.back());
+    int contactSamples = 0;
+    for (bool c : b.inContact) contactSamples += c;
+    const double E0 = b.energy.front(), E1 = b.energy.back();
+    const double v0 = std::sqrt(0.03 * 0.03 + 2 * 9.81 * 1e-4);
+    std::printf("sphere: lowest centre z - R %.3f um, %d samples in contact, energy after - before %.3e J of "
+                "%.3e J kinetic\n", 1e6 * (b.minZ - R), contactSamples, E1 - E0, 0.5 * v0 * v0);
+    ASSERT_LT(b.minZ - R, -1e-5);
+    ASSERT_GT(contactSamples, 5);
+    EXPECT_GT(b.finalVz, 0.0);
+    EXPECT_NEAR(E1, E0, 5e-6 * 0.5 * v0 * v0);  // measured 6e-7 at integrator accuracy 1e-9
 }
 
 // (g) The built-in femoral component (facet heights equal, sulcus centred) on the built-in insert, the insert's

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
 namespace trochlea {
 namespace {
@@ -53,32 +54,53 @@ Transform spherePose(double x0, double y0, double d) {
 
 // (a) Casting plate [-10, 10]^2 mm (1 mm cells) facing -z at z = -d under a target plate [-4, 16] x [-6, 14] mm
 // facing +z at z = 0 (0.71 mm cells): the overlap [-4, 10] x [-6, 10] mm is bounded by casting grid lines, so
-// every casting triangle is wholly in or out and the area is exact; P = K d/h everywhere.
+// every casting triangle is wholly in or out and the area is exact; P = K d/h (linear) or -K ln(1 - d/h)
+// (nonlinear) everywhere, F = P A, energy A times the closed-form energy density. Both ray methods; Embree with
+// every packet width.
 TEST(ElasticFoundationQuery, FlatPlateOnPlateUniformPressureExactAreaAndCentroid) {
     const MeshScene casting(test::flatGrid(0.01, 20));
     const MeshScene target(test::transformed(test::flatGrid(0.01, 28), Transform(Vec3(0.006, 0.004, 0))));
-    const double d = 2e-4;
+    const double d = 2e-4, h = 0.01;
     const Transform X_TC(SimTK::Rotation(SimTK::Pi, SimTK::XAxis), Vec3(0, 0, -d));
-    for (int width : {1, 4, 8, 16}) {
-        ElasticFoundationOptions o = options(true);
-        o.packet_width = width;
-        MeshOverlapWorkspace ws;
-        EfContactResult r;
-        evaluateElasticFoundation(casting, target, X_TC, Transform(), o, ws, r);
-        const double K = foundationModulus(o.E, o.nu), P = K * d / 0.01, A = 0.014 * 0.016;
-        ASSERT_EQ(r.triangles.size(), 2u * 14 * 16) << width;
-        for (const EfTriangleContact& t : r.triangles) {
-            EXPECT_NEAR(t.depth, d, 1e-15) << width;  // double recomputation: exact to rounding
-            EXPECT_NEAR(t.pressure, P, 1e-10 * P);
+    struct Variant {
+        MeshOverlapMethod method;
+        int width;
+    };
+    for (bool linear : {true, false}) {
+        for (Variant v : {Variant{MeshOverlapMethod::CachedExact, 1}, Variant{MeshOverlapMethod::EmbreeRays, 1},
+                          Variant{MeshOverlapMethod::EmbreeRays, 4}, Variant{MeshOverlapMethod::EmbreeRays, 8},
+                          Variant{MeshOverlapMethod::EmbreeRays, 16}}) {
+            ElasticFoundationOptions o = options(linear, h);
+            o.overlap_method = v.method;
+            o.packet_width = v.width;
+            MeshOverlapWorkspace ws;
+            EfContactResult r;
+            evaluateElasticFoundation(casting, target, X_TC, Transform(), o, ws, r);
+            const double K = foundationModulus(o.E, o.nu), A = 0.014 * 0.016;
+            // Closed forms written out here: P = K d/h, or -K ln(1 - d/h); energy density K d^2/(2h), or
+            // K ((h - d) ln(1 - d/h) + d).
+            const double P = linear ? K * d / h : -K * std::log(1 - d / h);
+            const double e = linear ? 0.5 * K * d * d / h : K * ((h - d) * std::log(1 - d / h) + d);
+            const std::string what = std::string(linear ? "linear" : "nonlinear") + " width " +
+                                     std::to_string(v.width) +
+                                     (v.method == MeshOverlapMethod::CachedExact ? " cached" : " embree");
+            ASSERT_EQ(r.triangles.size(), 2u * 14 * 16) << what;
+            for (const EfTriangleContact& t : r.triangles) {
+                EXPECT_NEAR(t.depth, d, 1e-15) << what;  // double recomputation: exact to rounding
+                EXPECT_NEAR(t.pressure, P, 1e-10 * P) << what;
+            }
+            EXPECT_NEAR(r.total.area, A, 1e-15);
+            EXPECT_NEAR(r.total.load_N, P * A, 1e-10 * P * A) << what;
+            EXPECT_NEAR((r.total.force - Vec3(0, 0, P * A)).norm(), 0.0, 1e-10 * P * A) << what;  // pushes up
+            EXPECT_NEAR((r.total.centre_of_pressure - Vec3(0.003, 0.002, -d)).norm(), 0.0, 1e-12) << what;
+            EXPECT_NEAR(r.total.max_pressure, P, 1e-10 * P);
+            EXPECT_NEAR(r.energy, e * A, 1e-9 * r.energy) << what;
+            EXPECT_LE(r.rays, casting.triangleCount());
+            EXPECT_GE(r.rays, static_cast<int>(r.triangles.size()));
+            // Compartments split by the sign of z in F = T: every centre is at z = -d < 0, so all is medial.
+            EXPECT_EQ(r.medial.triangles, r.total.triangles);
+            EXPECT_EQ(r.lateral.triangles, 0);
         }
-        EXPECT_NEAR(r.total.area, A, 1e-15);
-        EXPECT_NEAR(r.total.load_N, P * A, 1e-10 * P * A);
-        EXPECT_NEAR((r.total.force - Vec3(0, 0, P * A)).norm(), 0.0, 1e-10 * P * A);  // pushes the casting up
-        EXPECT_NEAR((r.total.centre_of_pressure - Vec3(0.003, 0.002, -d)).norm(), 0.0, 1e-12);
-        EXPECT_NEAR(r.total.max_pressure, P, 1e-10 * P);
-        EXPECT_NEAR(r.energy, 0.5 * K * d * d / 0.01 * A, 1e-10 * r.energy);
-        EXPECT_LE(r.rays, casting.triangleCount());
-        EXPECT_GE(r.rays, static_cast<int>(r.triangles.size()));
     }
 }
 

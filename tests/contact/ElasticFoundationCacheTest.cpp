@@ -1,0 +1,218 @@
+// Tests of the cached exact ray cast (MeshMeshQueryCache): the gap bound is a lower bound of the true distance, a
+// warm cache gives the same bits as a cold one over a sequence of poses with small steps and jumps, the margins do
+// not change the result, and the result agrees with the independent Embree-ray reference on the built-in implant.
+#include "contact/ElasticFoundationContact.h"
+#include "contact/MeshMeshQuery.h"
+#include "contact/MeshMeshQueryCache.h"
+
+#include "ContactTestMeshes.h"
+#include "bodies/ParametricFemoralComponent.h"
+#include "bodies/ParametricTibialInsert.h"
+#include "contact/ClosestPointTriangle.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <random>
+
+namespace trochlea {
+namespace {
+
+using SimTK::Rotation;
+using SimTK::Transform;
+using SimTK::Vec3;
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The proof's key inequality: segmentTriangleGap <= the distance from every point of the segment to the triangle
+// (sampled densely, distances by the exact closest point), and it is 0 when the segment crosses the triangle.
+TEST(ElasticFoundationCache, GapIsALowerBoundOfTheSegmentTriangleDistance) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+    int crossing = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        MeshScene::Triangle T;
+        T.a = Vec3(u(rng), u(rng), u(rng));
+        T.b = Vec3(u(rng), u(rng), u(rng));
+        T.c = Vec3(u(rng), u(rng), u(rng));
+        const Vec3 nn = SimTK::cross(T.b - T.a, T.c - T.a);
+        if (nn.norm() < 1e-8) continue;
+        T.n = nn / nn.norm();
+        const RayTargetTriangle R = prepareRayTarget(T);
+        const Vec3 o(u(rng), u(rng), u(rng));
+        Vec3 dir(u(rng), u(rng), u(rng));
+        dir /= dir.norm();
+        const double lo = 0, hi = 2e-3;
+        const double gap = segmentTriangleGap(R, o, dir, lo, hi);
+        double minDist = SimTK::Infinity;
+        for (int k = 0; k <= 2000; ++k) {
+            const Vec3 p = o + (lo + (hi - lo) * k / 2000.0) * dir;
+            Vec3 w;
+            minDist = std::min(minDist, (closestPointOnTriangle(p, T.a, T.b, T.c, w) - p).norm());
+        }
+        ASSERT_GE(gap, 0.0);
+        ASSERT_LE(gap, minDist + 1e-15) << trial;
+        // The segment crosses the triangle's plane inside it (either side): the gap is zero.
+        const double den = SimTK::dot(T.n, dir);
+        if (std::abs(den) > 1e-3) {
+            const double s = SimTK::dot(T.n, T.a - o) / den;
+            const Vec3 p = o + s * dir;
+            Vec3 w;
+            if (s > lo && s < hi && (closestPointOnTriangle(p, T.a, T.b, T.c, w) - p).norm() < 1e-12) {
+                EXPECT_LE(gap, 1e-15) << trial;
+                ++crossing;
+            }
+        }
+    }
+    EXPECT_GT(crossing, 20);  // the crossing branch was exercised
+}
+
+// The built-in femoral component (target) and insert (casting), the insert 0.5 mm above the femur's lowest vertex.
+struct Implant {
+    std::shared_ptr<const MeshScene> femur, insert;
+    Vec3 nominal;
+};
+const Implant& implant() {
+    static const Implant c = [] {
+        Implant c;
+        const TriangleMesh femur = makeFemoralComponent(FemoralComponentParams());
+        Vec3 low(0, SimTK::Infinity, 0);
+        for (const Vec3& v : femur.vertices) {
+            if (v[1] < low[1]) low = v;
+        }
+        c.femur = std::make_shared<const MeshScene>(femur);
+        c.insert = std::make_shared<const MeshScene>(makeTibialInsert(TibialInsertParams()));
+        c.nominal = Vec3(low[0], low[1] + 5e-4, 0);
+        return c;
+    }();
+    return c;
+}
+
+// Poses of the insert: 1 um steps, 30 um / 0.1 deg steps, jumps of 3 mm and 8 deg, a jump out of contact (and
+// far away) and back, and a return to the first pose.
+std::vector<Transform> poseSequence(const Vec3& p0) {
+    std::vector<Transform> out;
+    auto pose = [&](double ax, double ay, double az, const Vec3& dp) {
+        return Transform(Rotation(SimTK::BodyRotationSequence, ax, SimTK::XAxis, ay, SimTK::YAxis, az, SimTK::ZAxis),
+                         p0 + dp);
+    };
+    for (int k = 0; k < 6; ++k) out.push_back(pose(0, 0, 0, Vec3(1e-6 * k, -0.5e-6 * k, 0.3e-6 * k)));
+    for (int k = 0; k < 8; ++k) {
+        out.push_back(pose(0.0017 * k, -0.001 * k, 0.0017 * std::sin(k), Vec3(3e-5 * k, -1e-5 * k, 2e-5 * k)));
+    }
+    out.push_back(pose(0.14, 0.05, -0.1, Vec3(0.003, -0.0002, -0.002)));   // jump
+    out.push_back(pose(0.14, 0.05, -0.1, Vec3(0.003, -0.00021, -0.002)));  // small step after it
+    out.push_back(pose(0, 0, 0, Vec3(0, 0.01, 0)));                        // out of contact, 10 mm up
+    out.push_back(pose(0, 0, 0, Vec3(0, 0.2, 0)));                         // far away
+    out.push_back(pose(-0.05, 0.02, 0.03, Vec3(-0.001, -0.0003, 0.001)));  // back, deeper
+    out.push_back(out.front());
+    return out;
+}
+
+void expectSameOverlaps(const MeshOverlapWorkspace& a, const MeshOverlapWorkspace& b, int pose) {
+    ASSERT_EQ(a.overlaps.size(), b.overlaps.size()) << "pose " << pose;
+    for (std::size_t i = 0; i < a.overlaps.size(); ++i) {
+        const TriangleOverlap &x = a.overlaps[i], &y = b.overlaps[i];
+        ASSERT_EQ(x.casting_triangle, y.casting_triangle) << "pose " << pose;
+        ASSERT_EQ(x.target_triangle, y.target_triangle) << "pose " << pose;
+        ASSERT_TRUE(sameBits(x.depth, y.depth)) << "pose " << pose;
+        ASSERT_TRUE(sameBits(x.hit_point_T, y.hit_point_T)) << "pose " << pose;
+    }
+}
+
+void expectSameResult(const EfContactResult& a, const EfContactResult& b, int pose) {
+    using Member = EfCompartment EfContactResult::*;
+    for (Member c : {&EfContactResult::total, &EfContactResult::medial, &EfContactResult::lateral}) {
+        const EfCompartment& x = a.*c;
+        const EfCompartment& y = b.*c;
+        EXPECT_TRUE(sameBits(x.force, y.force)) << "pose " << pose;
+        EXPECT_TRUE(sameBits(x.moment, y.moment)) << "pose " << pose;
+        EXPECT_TRUE(sameBits(x.load_N, y.load_N)) << "pose " << pose;
+        EXPECT_EQ(std::memcmp(&x.centre_of_pressure, &y.centre_of_pressure, sizeof(Vec3)), 0) << "pose " << pose;
+        EXPECT_EQ(x.triangles, y.triangles) << "pose " << pose;
+    }
+    EXPECT_TRUE(sameBits(a.energy, b.energy)) << "pose " << pose;
+}
+
+// Warm (one workspace through the whole sequence) == cold (a fresh workspace per pose), bit for bit; also with
+// tiny and large margins (which change how often lists are rebuilt and how long they are, never the answer).
+TEST(ElasticFoundationCache, WarmEqualsColdBitForBitOverPosesWithJumps) {
+    const Implant& c = implant();
+    const std::vector<Transform> poses = poseSequence(c.nominal);
+    ElasticFoundationOptions base;
+    ElasticFoundationOptions tiny = base, large = base;
+    tiny.cache_margin = 2e-6;
+    tiny.far_margin = 1e-5;
+    large.cache_margin = 1.5e-3;
+    large.far_margin = 6e-3;
+    MeshOverlapWorkspace warm, warmTiny, warmLarge;
+    EfContactResult rWarm, rTiny, rLarge;
+    int inContact = 0;
+    for (int k = 0; k < static_cast<int>(poses.size()); ++k) {
+        MeshOverlapWorkspace cold;
+        EfContactResult rCold;
+        evaluateElasticFoundation(*c.insert, *c.femur, poses[k], Transform(), base, cold, rCold);
+        evaluateElasticFoundation(*c.insert, *c.femur, poses[k], Transform(), base, warm, rWarm);
+        evaluateElasticFoundation(*c.insert, *c.femur, poses[k], Transform(), tiny, warmTiny, rTiny);
+        evaluateElasticFoundation(*c.insert, *c.femur, poses[k], Transform(), large, warmLarge, rLarge);
+        expectSameOverlaps(warm, cold, k);
+        expectSameOverlaps(warmTiny, cold, k);
+        expectSameOverlaps(warmLarge, cold, k);
+        expectSameResult(rWarm, rCold, k);
+        expectSameResult(rTiny, rCold, k);
+        expectSameResult(rLarge, rCold, k);
+        for (int t = 0; t < c.insert->triangleCount(); ++t) {
+            ASSERT_TRUE(sameBits(warm.depth[t], cold.depth[t])) << k;
+            ASSERT_TRUE(sameBits(rWarm.pressure[t], rCold.pressure[t])) << k;
+        }
+        if (!rCold.triangles.empty()) ++inContact;
+    }
+    EXPECT_GE(inContact, static_cast<int>(poses.size()) - 2);  // only the two poses lifted off are out of contact
+    // The warm caches did reuse lists (fewer rebuilds than a cold start per pose) and did rebuild on the jumps.
+    EXPECT_GT(warm.cache.blockRebuilds, 0);
+    EXPECT_GT(warm.cache.classifications, 1);
+    std::printf("block rebuilds over %zu poses: margin 0.3 mm %lld, 2 um %lld, 1.5 mm %lld; classifications %lld\n",
+                poses.size(), warm.cache.blockRebuilds, warmTiny.cache.blockRebuilds,
+                warmLarge.cache.blockRebuilds, warm.cache.classifications);
+}
+
+// The cached exact cast against the Embree-ray reference (float ray traversal choosing the hit triangle, depth
+// recomputed in double): the same casting triangles in contact up to rays that graze an edge, the same depths
+// where both hit the same triangle, and totals within 1e-4.
+TEST(ElasticFoundationCache, AgreesWithEmbreeReference) {
+    const Implant& c = implant();
+    const std::vector<Transform> poses = poseSequence(c.nominal);
+    ElasticFoundationOptions cached, embree;
+    embree.overlap_method = MeshOverlapMethod::EmbreeRays;
+    MeshOverlapWorkspace wc, we;
+    EfContactResult rc, re;
+    int compared = 0;
+    for (int k = 0; k < static_cast<int>(poses.size()); ++k) {
+        evaluateElasticFoundation(*c.insert, *c.femur, poses[k], Transform(), cached, wc, rc);
+        evaluateElasticFoundation(*c.insert, *c.femur, poses[k], Transform(), embree, we, re);
+        int differ = 0, same = 0;
+        for (int t = 0; t < c.insert->triangleCount(); ++t) {
+            if ((wc.depth[t] > 0) != (we.depth[t] > 0)) ++differ;
+            if (wc.depth[t] > 0 && we.depth[t] > 0) {
+                ++same;
+                ASSERT_NEAR(wc.depth[t], we.depth[t], 1e-9) << "pose " << k << " triangle " << t;
+            }
+        }
+        EXPECT_LE(differ, 1 + same / 500) << "pose " << k;
+        if (re.total.load_N > 0) {
+            ++compared;
+            EXPECT_NEAR(rc.total.load_N, re.total.load_N, 1e-4 * re.total.load_N) << "pose " << k;
+            EXPECT_NEAR((rc.total.force - re.total.force).norm(), 0.0, 1e-4 * re.total.load_N) << "pose " << k;
+        } else {
+            EXPECT_EQ(rc.total.load_N, 0.0);
+        }
+    }
+    EXPECT_GE(compared, 15);
+}
+
+}  // namespace
+}  // namespace trochlea
