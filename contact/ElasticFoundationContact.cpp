@@ -93,6 +93,7 @@ void evaluateElasticFoundation(const MeshScene& casting, const MeshScene& target
     const SimTK::Vec3 zRow_FC(R_FC(2, 0), R_FC(2, 1), R_FC(2, 2));
     const double z0 = X_FC.p()[2];
     const MeshCullData& cd = ws.casting;
+    const RigidMap map_AC(X_AC);
     Sums sums[2];  // medial, lateral
     double energy = 0;
     for (const TriangleOverlap& o : ws.overlaps) {
@@ -103,8 +104,8 @@ void evaluateElasticFoundation(const MeshScene& casting, const MeshScene& target
         const bool ordered = o.casting_position >= 0;  // sequential access when the query gave the position
         t.area = ordered ? cd.areaOrdered[o.casting_position] : cd.area[t.triangle];
         const Vec3& c_C = ordered ? cd.centreOrdered_M[o.casting_position] : cd.centre_M[t.triangle];
-        t.centre = X_AC * c_C;
-        t.normal = X_AC.R() * (ordered ? cd.normalOrdered_M[o.casting_position] : cd.normal_M[t.triangle]);
+        t.centre = map_AC.apply(c_C);
+        t.normal = map_AC.rotate(ordered ? cd.normalOrdered_M[o.casting_position] : cd.normal_M[t.triangle]);
         const double z = SimTK::dot(zRow_FC, c_C) + z0;
         t.lateral = opt.lateral_is_plus_z ? z > 0 : z < 0;
         energy += t.area * (opt.linear ? linearFoundationEnergyDensity(K, h, o.depth)

@@ -240,11 +240,12 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     Vec3 hullLo, hullHi;
     movedBox(X_TC, cache.hullLo_C[b], cache.hullHi_C[b], hullLo, hullHi);
     bvh.leavesNear(hullLo, hullHi, reach + kSlack, cache.leafScratch);
+    const RigidMap map_TC(X_TC);
     for (int i = begin; i < end; ++i) {
         blk.start[i - begin] = static_cast<int>(blk.entries.size());
         const int t = cd.order[i];
         if (cd.normal_M[t] == Vec3(0) || cache.leafScratch.empty()) continue;
-        const Vec3 o = X_TC * cd.centre_M[t], dir = -(X_TC.R() * cd.normal_M[t]);
+        const Vec3 o = map_TC.apply(cd.centre_M[t]), dir = -map_TC.rotate(cd.normal_M[t]);
         const Segment seg(o, dir, cache.lo, cache.hi);
         const auto first = blk.entries.size();
         for (int leaf : cache.leafScratch) {
@@ -453,6 +454,7 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
     }
     const std::vector<RayTargetTriangle>& tri = cache.bvh.tri;
     const int n = static_cast<int>(cd.order.size());
+    const RigidMap map_TC(X_TC);
     int tested = 0, nearBlocks = 0, tests = 0;
     for (int b = 0; b < static_cast<int>(cache.blocks.size()); ++b) {
         MeshRayCache::Block& blk = cache.blocks[b];
@@ -477,7 +479,7 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
         for (int i = begin; i < end; ++i) {
             const int e0 = blk.start[i - begin], e1 = blk.start[i - begin + 1];
             if (e0 == e1 || static_cast<double>(blk.entries[e0].gap) > reach) continue;
-            const Vec3 o = X_TC * cd.centreOrdered_M[i], dir = -(X_TC.R() * cd.normalOrdered_M[i]);
+            const Vec3 o = map_TC.apply(cd.centreOrdered_M[i]), dir = -map_TC.rotate(cd.normalOrdered_M[i]);
             ++tested;
             int bestK = -1;
             double bestD = SimTK::Infinity;

@@ -21,6 +21,27 @@
 
 namespace trochlea {
 
+// A rigid transform unpacked into scalars for hot loops: the same arithmetic as SimTK's X * p and R * v (row by
+// row, in the same order), without their element-by-element stores that stall the reloads that follow.
+struct RigidMap {
+    double r[9], p[3];
+    explicit RigidMap(const SimTK::Transform& X) {
+        const SimTK::Mat33& R = X.R().asMat33();
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) r[3 * i + j] = R(i, j);
+            p[i] = X.p()[i];
+        }
+    }
+    SimTK::Vec3 rotate(const SimTK::Vec3& v) const {
+        return SimTK::Vec3(r[0] * v[0] + r[1] * v[1] + r[2] * v[2], r[3] * v[0] + r[4] * v[1] + r[5] * v[2],
+                           r[6] * v[0] + r[7] * v[1] + r[8] * v[2]);
+    }
+    SimTK::Vec3 apply(const SimTK::Vec3& v) const {
+        return SimTK::Vec3(r[0] * v[0] + r[1] * v[1] + r[2] * v[2] + p[0], r[3] * v[0] + r[4] * v[1] + r[5] * v[2] + p[1],
+                           r[6] * v[0] + r[7] * v[1] + r[8] * v[2] + p[2]);
+    }
+};
+
 // A target triangle prepared for the exact test (frame T, m): vertex a, unit normal n (zero: degenerate, never
 // hit), and per edge i the unit in-plane outward normal u[i] with offset w[i], so that u[i].x - w[i] is the
 // signed distance of x beyond edge i's line (<= 0 on the triangle's side).
