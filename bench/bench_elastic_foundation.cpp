@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -159,8 +160,13 @@ void runEvaluate(benchmark::State& state, const Case& c, bool linear) {
 }
 
 // Evaluations along the moving path (cache rebuilds included, amortized), or cold (cache emptied before each).
+// The moving benchmarks take the cache margin in um as their argument (far margin max(2 mm, 3 x margin)).
 void runEvaluatePath(benchmark::State& state, const Case& c, bool cold) {
     ElasticFoundationOptions o;
+    if (!cold) {
+        o.cache_margin = 1e-6 * static_cast<double>(state.range(0));
+        o.far_margin = std::max(2e-3, 3 * o.cache_margin);
+    }
     MeshOverlapWorkspace ws;
     EfContactResult r;
     std::size_t k = 0;
@@ -268,12 +274,12 @@ BENCHMARK(BM_BuiltinQuery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateLinear)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateNonlinear)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinSimbodyCalcForce)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BuiltinEvaluateMoving)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BuiltinEvaluateMoving)->Arg(300)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateEmbreeReference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmQuery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmEvaluateLinear)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_DmEvaluateMoving)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DmEvaluateMoving)->Arg(300)->Arg(600)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmEvaluateCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmEvaluateEmbreeReference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmSimbodyCalcForce)->Unit(benchmark::kMicrosecond);

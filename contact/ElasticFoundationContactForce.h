@@ -59,7 +59,8 @@ private:
     ElasticFoundationOptions options_;
     SimTK::MobilizedBodyIndex compartmentBody_;
     SimTK::Transform X_BF_;
-    // Scratch (one System per thread; not for concurrent use of one force).
+    // Scratch (one System per thread; not for concurrent use of one force). The workspace keeps the cached ray
+    // cast's candidate lists between calls (cheap at nearby poses); the results never depend on what it held.
     mutable MeshOverlapWorkspace workspace_;
     mutable EfContactResult result_G_;
 };
