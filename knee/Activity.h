@@ -5,7 +5,9 @@
 #include "engine/CsvTable.h"
 #include "knee/KneeModel.h"
 
+#include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,18 @@ public:
     virtual ~Activity() = default;
     virtual std::string name() const = 0;
     virtual ActivityResult run(KneeModel& knee) = 0;
+
+    using Clock = std::chrono::steady_clock;
+    // A time limit: once `deadline` has passed, run() stops before its next step and returns a failed result
+    // saying so (a study case's time limit).
+    void setDeadline(Clock::time_point deadline) { deadline_ = deadline; }
+
+protected:
+    // Activities call this between steps.
+    bool deadlinePassed() const { return deadline_ && Clock::now() > *deadline_; }
+
+private:
+    std::optional<Clock::time_point> deadline_;
 };
 
 std::vector<std::string> activityNames();

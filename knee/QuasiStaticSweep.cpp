@@ -41,6 +41,13 @@ ActivityResult QuasiStaticSweep::run(KneeModel& knee) {
 
     std::vector<SimTK::Vec6> solutions;
     for (const double flexion : sweepAngles(sweep_)) {
+        if (deadlinePassed()) {
+            result.ok = false;
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "time limit reached before flexion %.2f deg", units::toDeg(flexion));
+            result.failure = buf;
+            break;
+        }
         knee.setTibiaPose(tibiaPoseAt(knee.description().tibia_path, flexion));
         SimTK::Vec6 guess = knee.patellaQ();
         if (solutions.size() >= 2) guess = 2 * solutions.back() - solutions[solutions.size() - 2];

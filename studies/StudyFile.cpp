@@ -266,6 +266,8 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
                 base["activity"] = YAML::Clone(av.node());
     }
 
+    study.case_time_limit_s = top.number("case_time_limit_s", "s", NumberRange::positive(), 0.0);
+
     std::vector<YamlValue> output_values;
     if (const auto outs = top.find("outputs")) {
         output_values = outs->sequence(1);

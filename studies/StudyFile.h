@@ -40,6 +40,7 @@ struct Study {
     SweepActivity sweep;     // its flexion range (rad)
     std::vector<std::string> outputs;  // recorder columns summarised (studies/StudySummary.h)
     std::vector<StudyCase> cases;      // cases[0] is the nominal
+    double case_time_limit_s = 0;      // a case running longer fails (s); 0: no limit
 };
 
 // The outputs summarised when a study names none.

@@ -33,7 +33,7 @@ std::vector<std::string> caseComments(const Study& study, const StudyCase& c) {
 }
 
 // Builds the case's own knee and activity, runs it and writes its table.
-CaseOutcome runCase(const Study& study, const StudyCase& c, const StudyRunOptions& options) {
+CaseOutcome runCase(const Study& study, const StudyCase& c, const StudyRunOptions& options, double time_limit_s) {
     CaseOutcome out;
     out.name = c.name;
     const std::string csv = caseCsvPath(options.out_dir, c.name);
@@ -46,7 +46,16 @@ CaseOutcome runCase(const Study& study, const StudyCase& c, const StudyRunOption
         if (options.before_case) options.before_case(c);
         KneeModel knee(c.model);
         auto activity = makeActivity(study.activity, knee.description());
+        if (time_limit_s > 0)
+            activity->setDeadline(t0 + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(time_limit_s)));
         ActivityResult result = activity->run(knee);
+        const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        if (!result.ok && time_limit_s > 0 && seconds > time_limit_s) {
+            char buf[128];
+            std::snprintf(buf, sizeof buf, "case time limit %g s exceeded (%.2f s): ", time_limit_s, seconds);
+            result.failure = buf + result.failure;
+        }
         for (const auto& line : caseComments(study, c)) result.table.addComment(line);
         if (result.ok) {
             result.table.addComment("status: complete");
@@ -109,6 +118,7 @@ StudyRunReport runStudy(const Study& study, const StudyRunOptions& options) {
         }
     }
 
+    const double time_limit_s = options.case_time_limit_s > 0 ? options.case_time_limit_s : study.case_time_limit_s;
     std::mutex mutex;
     int finished = 0, failed = 0;
     const auto progress = [&](const CaseOutcome& o) {
@@ -135,7 +145,7 @@ StudyRunReport runStudy(const Study& study, const StudyRunOptions& options) {
             [&](const tbb::blocked_range<std::size_t>& r) {
                 for (std::size_t k = r.begin(); k != r.end(); ++k) {
                     const std::size_t i = todo[k];
-                    report.cases[i] = runCase(study, study.cases[i], options);
+                    report.cases[i] = runCase(study, study.cases[i], options, time_limit_s);
                     progress(report.cases[i]);
                 }
             },

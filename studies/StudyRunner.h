@@ -18,6 +18,9 @@ struct StudyRunOptions {
     int jobs = 1;         // threads
     std::string out_dir;  // created if needed
     bool resume = false;
+    // A case still running after this many seconds (model build included) stops between activity steps and is
+    // reported failed; the others go on. 0: the study file's case_time_limit_s (itself 0: no limit).
+    double case_time_limit_s = 0;
     std::ostream* progress = nullptr;  // one line per finished case (done, failed, elapsed, time left)
     // Called on the worker thread before a case's model is built; an exception it throws fails that case
     // (fault injection for tests).

@@ -129,3 +129,16 @@ TEST(StudyFile, BadHeaderAndActivity) {
 
 }  // namespace
 }  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+TEST(StudyFile, CaseTimeLimit) {
+    EXPECT_EQ(parse("variations: []\n").case_time_limit_s, 0);
+    EXPECT_EQ(parse("variations: []\ncase_time_limit_s: 30\n").case_time_limit_s, 30);
+    EXPECT_EQ(errorOf("variations: []\ncase_time_limit_s: 0\n"),
+              "t.yaml:5: key 'case_time_limit_s': expected a number > 0 in s, got '0'");
+}
+
+}  // namespace
+}  // namespace trochlea

@@ -1,5 +1,6 @@
 // The study runner and summary on a 3-case study (quadriceps force 40 +- 10 N, sweep 0-30 deg): byte-identical
 // tables at 1 and 2 threads, a failing case isolated and reported, an interrupted study resumed to the same files.
+#include "studies/StudyFigures.h"
 #include "studies/StudyRunner.h"
 #include "studies/StudySummary.h"
 
@@ -13,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -47,18 +49,19 @@ void expectSameFiles(const std::string& a, const std::string& b) {
         if (e.is_regular_file()) {
             EXPECT_TRUE(fs::exists(fs::path(a) / fs::relative(e.path(), b))) << e.path();
         }
-    EXPECT_EQ(n, 3 + 1 + 1 + 8);  // case tables, cases.csv, summary.csv, 8 curves files
+    EXPECT_EQ(n, 3 + 1 + 1 + 8 + 16);  // case tables, cases.csv, summary.csv, 8 curves files, 16 SVG figures
 }
 
 StudyRunReport run(const Study& s, const std::string& dir, int jobs, bool resume = false,
-                   std::function<void(const StudyCase&)> hook = {}) {
+                   std::function<void(const StudyCase&)> hook = {}, double time_limit_s = 0) {
     StudyRunOptions o;
     o.jobs = jobs;
     o.out_dir = dir;
     o.resume = resume;
     o.before_case = std::move(hook);
+    o.case_time_limit_s = time_limit_s;
     StudyRunReport r = runStudy(s, o);
-    summarizeStudy(s, dir);
+    writeStudyFigures(s, summarizeStudy(s, dir), dir);
     return r;
 }
 
@@ -109,6 +112,29 @@ TEST(StudyRunner, FailedCaseIsReportedAndTheOthersFinish) {
     EXPECT_NE(slurp(dir + "/cases.csv").find("force_N-10,failed,injected failure,"), std::string::npos);
     EXPECT_NE(slurp(dir + "/summary.csv").find("force_N-10,pf_contact_total_N,failed,nan,nan,nan,nan,nan"),
               std::string::npos);
+}
+
+TEST(StudyRunner, CaseOverItsTimeLimitFailsAndTheOthersFinish) {
+    const Study s = smallStudy();
+    const std::string dir = test::scratchDir("runner_time_limit");
+    // The limit counts from the case's start; the hook makes one case take longer than the limit before its
+    // activity's first step. The other cases (7 sweep steps, well under a second each) finish.
+    const double limit_s = 2.5;
+    const StudyRunReport r = run(s, dir, 2, false, [&](const StudyCase& c) {
+        if (c.name == "force_N+10") std::this_thread::sleep_for(std::chrono::duration<double>(limit_s + 0.5));
+    }, limit_s);
+    EXPECT_EQ(r.completed, 2);
+    EXPECT_EQ(r.failed, 1);
+    EXPECT_EQ(r.cases[2].status, CaseStatus::Failed);
+    EXPECT_NE(r.cases[2].failure.find("case time limit 2.5 s exceeded"), std::string::npos) << r.cases[2].failure;
+    EXPECT_NE(r.cases[2].failure.find("time limit reached before flexion 0.00 deg"), std::string::npos)
+        << r.cases[2].failure;
+    EXPECT_TRUE(fs::exists(caseCsvPath(dir, "nominal")));
+    EXPECT_TRUE(fs::exists(caseCsvPath(dir, "force_N-10")));
+    EXPECT_FALSE(fs::exists(caseCsvPath(dir, "force_N+10")));
+    EXPECT_NE(slurp(dir + "/cases.csv").find("force_N+10,failed,case time limit"), std::string::npos);
+    // The figures still show the failed case, as having no data.
+    EXPECT_NE(slurp(dir + "/figures/curves_pf_contact_total_N.svg").find("force_N+10 (no data)"), std::string::npos);
 }
 
 TEST(StudyRunner, InterruptedStudyResumesToTheSameFiles) {
