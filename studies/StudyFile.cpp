@@ -30,6 +30,8 @@ struct Draft {
     YAML::Node value;
     std::string file, key;
     int line = 0;
+    std::vector<std::string> also_paths;  // a linked factor (`paths`): the same value set at these too
+    std::string name;                     // the linked factor's label stem (its `name`)
 };
 using Combination = std::vector<Draft>;
 
@@ -101,9 +103,38 @@ Draft valueDraft(const std::string& path, const YamlValue& at) {
                  at.line()};
 }
 
-// A factor: path and exactly one of delta (-d, +d), offsets [...] (from the base value) or values [...].
+// A linked factor: `paths` (>= 2, distinct) all set to each of `values`, labelled by `name`.
+std::vector<Draft> parseLinkedFactor(YamlMap& f) {
+    const std::string name = sanitize(f.require<std::string>("name"));
+    if (name.empty()) f.at("name", "a label").fail("expected a non-empty label");
+    std::vector<std::string> paths;
+    for (const YamlValue& pv : f.sequence("paths", 2)) {
+        std::string p = pv.text();
+        if (std::find(paths.begin(), paths.end(), p) != paths.end()) pv.fail("'" + p + "' is listed twice");
+        paths.push_back(std::move(p));
+    }
+    std::vector<Draft> drafts;
+    for (const YamlValue& item : f.sequence("values", 1)) {
+        Draft d = valueDraft(paths.front(), item);
+        d.also_paths.assign(paths.begin() + 1, paths.end());
+        d.name = name;
+        drafts.push_back(std::move(d));
+    }
+    return drafts;
+}
+
+// A factor: path and exactly one of delta (-d, +d), offsets [...] (from the base value) or values [...]; or a
+// linked factor: paths, name and values.
 std::vector<Draft> parseFactor(const YamlValue& v, const YAML::Node& base) {
     YamlMap f(v);
+    if (f.exactlyOne({"path", "paths"}) == "paths") {
+        f.forbid("delta", "a factor with 'paths' takes 'values' only");
+        f.forbid("offsets", "a factor with 'paths' takes 'values' only");
+        for (const YamlValue& pv : f.sequence("paths", 2)) checkedPath(pv, base, true);
+        std::vector<Draft> drafts = parseLinkedFactor(f);
+        f.finish();
+        return drafts;
+    }
     const std::string kind = f.exactlyOne({"delta", "offsets", "values"});
     const YamlValue pv = f.at("path", "a model parameter path");
     const std::string path = checkedPath(pv, base, kind == "values");
@@ -283,7 +314,8 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
 
     std::set<std::string> paths;
     for (const auto& c : combos)
-        for (const auto& d : c) paths.insert(d.path);
+        for (const auto& d : c)
+            if (d.name.empty()) paths.insert(d.path);
     const auto labels = pathLabels(paths);
 
     const auto parseCase = [&](const std::vector<ParameterSetting>& settings) {
@@ -295,13 +327,15 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
     for (const Combination& c : combos) {
         StudyCase sc;
         for (const Draft& d : c) {
-            sc.settings.push_back({d.path, labels.at(d.path) + d.suffix, d.value, d.file, d.line, d.key});
-            sc.name += (sc.name.empty() ? "" : "__") + sc.settings.back().label;
+            const std::string label = (d.name.empty() ? labels.at(d.path) : d.name) + d.suffix;
+            sc.settings.push_back({d.path, label, d.value, d.file, d.line, d.key});
+            for (const auto& p : d.also_paths) sc.settings.push_back({p, label, d.value, d.file, d.line, d.key});
+            sc.name += (sc.name.empty() ? "" : "__") + label;
         }
         if (sc.settings.empty()) sc.name = "nominal";
         if (!names.insert(sc.name).second) continue;  // the same case from two variations
         for (const auto& s : sc.settings) {
-            if (!checked.insert(s.label).second) continue;
+            if (!checked.insert(s.path + " " + s.label).second) continue;
             try {
                 parseCase({s});
             } catch (const InputError& e) {

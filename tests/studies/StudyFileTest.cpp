@@ -142,3 +142,34 @@ TEST(StudyFile, CaseTimeLimit) {
 
 }  // namespace
 }  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+TEST(StudyFile, LinkedFactorSetsEveryPathToEachValue) {
+    const Study s = parse("variations:\n  - ofat:\n      name: pfl_prestrain\n"
+                          "      paths:\n        - ligaments[MPFL_distal].reference_strain\n"
+                          "        - ligaments[LPFL_distal].reference_strain\n"
+                          "      values: [0.1, 0.001]\n");
+    ASSERT_EQ(s.cases.size(), 3u);
+    EXPECT_EQ(s.cases[1].name, "pfl_prestrain=0.1");
+    EXPECT_EQ(s.cases[2].name, "pfl_prestrain=0.001");
+    ASSERT_EQ(s.cases[1].settings.size(), 2u);
+    int n = 0;
+    for (const auto& b : s.cases[1].model.bundles)
+        if (b.name == "MPFL_distal" || b.name == "LPFL_distal") {
+            EXPECT_DOUBLE_EQ(b.reference_strain.value_or(-1), 0.1) << b.name;
+            ++n;
+        }
+    EXPECT_EQ(n, 2);
+    EXPECT_EQ(errorOf("variations:\n  - ofat: {name: x, paths: [quadriceps.force_N, quadriceps.force_N], "
+                      "values: [1]}\n"),
+              "t.yaml:5: key 'variations[0].ofat.paths[1]': 'quadriceps.force_N' is listed twice");
+    EXPECT_NE(errorOf("variations:\n  - ofat: {name: x, paths: [quadriceps.force_N, tibial_insert.varus_valgus_deg], "
+                      "delta: 1}\n").find("a factor with 'paths' takes 'values' only"), std::string::npos);
+    EXPECT_NE(errorOf("variations:\n  - ofat: {paths: [quadriceps.force_N, tibial_insert.varus_valgus_deg], "
+                      "values: [1]}\n").find("key 'variations[0].ofat.name'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace trochlea
