@@ -66,6 +66,7 @@ std::vector<std::string> writeStudyFigures(const Study& study, const std::vector
                 radar.spokes.push_back(s.case_name);
                 radar.values.push_back(s.rmse_vs_nominal);
             }
+        if (radar.spokes.empty()) continue;  // a study of the nominal alone has nothing to compare
         written.push_back((dir / ("radar_rmse_" + output + ".svg")).string());
         writeTextFileAtomically(written.back(), renderRadarPlotSvg(radar));
     }

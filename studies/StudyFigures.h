@@ -16,7 +16,7 @@ namespace trochlea {
 std::string outputAxisLabel(const std::string& column);
 
 // Writes OUT/figures/curves_<output>.svg and OUT/figures/radar_rmse_<output>.svg for each of the study's
-// outputs; returns the paths written, in that order.
+// outputs (no radar when the study has only the nominal case); returns the paths written, in that order.
 std::vector<std::string> writeStudyFigures(const Study& study, const std::vector<OutputSummary>& summary,
                                            const std::string& out_dir);
 

@@ -32,6 +32,7 @@ struct Draft {
     int line = 0;
     std::vector<std::string> also_paths;  // a linked factor (`paths`): the same value set at these too
     std::string name;                     // the linked factor's label stem (its `name`)
+    bool in_case_name = true;             // false: a named case's further settings (the name says it once)
 };
 using Combination = std::vector<Draft>;
 
@@ -169,11 +170,38 @@ Draft parseHold(const YamlValue& v, const YAML::Node& base) {
     return d;
 }
 
+// A named case: `name` and `set`, a mapping of parameter paths to model-file values, all in that one case.
+Combination parseNamedCase(const YamlValue& v, const YAML::Node& base) {
+    YamlMap m(v);
+    const std::string name = sanitize(m.require<std::string>("name"));
+    if (name.empty()) m.at("name", "a label").fail("expected a non-empty case name");
+    YamlMap set = m.map("set");
+    Combination c;
+    for (const auto& [path, value] : set.entries()) {
+        try {
+            YAML::Node copy = YAML::Clone(base);
+            setParameter(copy, path, YAML::Node(0));
+        } catch (const std::invalid_argument& e) {
+            value.fail(std::string("not a parameter of the base model: ") + e.what());
+        }
+        Draft d = valueDraft(path, value);
+        d.name = name;
+        d.suffix = "";
+        d.in_case_name = c.empty();
+        c.push_back(std::move(d));
+    }
+    if (c.empty()) set.fail("expected at least one 'path: value' entry");
+    m.finish();
+    return c;
+}
+
 std::vector<Combination> parseVariation(const YamlValue& item, const YAML::Node& base) {
     YamlMap m(item);
-    const std::string kind = m.exactlyOne({"ofat", "grid", "couple"});
+    const std::string kind = m.exactlyOne({"ofat", "grid", "couple", "case"});
     std::vector<Combination> out;
-    if (kind == "ofat") {
+    if (kind == "case") {
+        out.push_back(parseNamedCase(m.at("case", "a named case: {name, set: {path: value, ...}}"), base));
+    } else if (kind == "ofat") {
         for (const Draft& d : parseFactor(m.at("ofat", "a factor"), base)) out.push_back({d});
     } else if (kind == "grid") {
         out.push_back({});
@@ -330,11 +358,12 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
             const std::string label = (d.name.empty() ? labels.at(d.path) : d.name) + d.suffix;
             sc.settings.push_back({d.path, label, d.value, d.file, d.line, d.key});
             for (const auto& p : d.also_paths) sc.settings.push_back({p, label, d.value, d.file, d.line, d.key});
-            sc.name += (sc.name.empty() ? "" : "__") + label;
+            if (d.in_case_name) sc.name += (sc.name.empty() ? "" : "__") + label;
         }
         if (sc.settings.empty()) sc.name = "nominal";
         if (!names.insert(sc.name).second) continue;  // the same case from two variations
         for (const auto& s : sc.settings) {
+            if (sc.settings.size() > 1 && s.label == sc.name) continue;  // a named case: checked as a whole
             if (!checked.insert(s.path + " " + s.label).second) continue;
             try {
                 parseCase({s});

@@ -173,3 +173,32 @@ TEST(StudyFile, LinkedFactorSetsEveryPathToEachValue) {
 
 }  // namespace
 }  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+TEST(StudyFile, NamedCaseSetsSeveralParametersTogether) {
+    const Study s = parse("variations:\n  - case:\n      name: large_dome\n      set:\n"
+                          "        patellar_button.builtin.base_diameter_mm: 40\n"
+                          "        patellar_button.builtin.dome_height_mm: 10.5\n"
+                          "  - ofat: {path: quadriceps.force_N, delta: 10}\n");
+    ASSERT_EQ(s.cases.size(), 4u);
+    EXPECT_EQ(s.cases[1].name, "large_dome");
+    ASSERT_EQ(s.cases[1].settings.size(), 2u);
+    EXPECT_EQ(s.cases[1].describeSettings(),
+              "patellar_button.builtin.base_diameter_mm = 40; patellar_button.builtin.dome_height_mm = 10.5");
+    EXPECT_EQ(s.cases[2].name, "force_N-10");
+    // A dome higher than its base radius is valid only with the larger base: checked as a whole case.
+    EXPECT_NO_THROW(parse("variations:\n  - case:\n      name: tall\n      set:\n"
+                          "        patellar_button.builtin.base_diameter_mm: 40\n"
+                          "        patellar_button.builtin.dome_height_mm: 19\n"));
+    const std::string bad = errorOf("variations:\n  - case:\n      name: x\n      set:\n"
+                                    "        patellar_button.builtin.base_diametr_mm: 40\n");
+    EXPECT_EQ(bad.rfind("t.yaml:8: key 'variations[0].case.set.patellar_button.builtin.base_diametr_mm': the "
+                        "model rejects patellar_button.builtin.base_diametr_mm = 40: ", 0), 0u) << bad;
+    EXPECT_NE(bad.find("unknown key"), std::string::npos) << bad;
+    EXPECT_NE(errorOf("variations:\n  - case: {name: x, set: {}}\n").find("at least one"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace trochlea
