@@ -1,4 +1,4 @@
-// trochlea command line: a thin shell over the libraries. Subcommands: run, check, geometry, study, compare.
+// trochlea command line: a thin shell over the libraries. Subcommands: run, check, geometry, study, compare, plot.
 #include "app/Commands.h"
 
 #include <cstring>
@@ -20,6 +20,7 @@ void printUsage(std::ostream& os) {
        << "  geometry [--out DIR]         write the built-in implant parts as STL (mm)\n"
        << "  study STUDY.yaml --out DIR   run the cases of a parametric study in parallel and summarise them\n"
        << "  compare RESULT REFERENCE     agreement (MAD, RMSE, r, r^2, R^2) of a result and a reference curve\n"
+       << "  plot TABLE.csv --out F.svg   draw columns of a CSV table against flexion (or another column)\n"
        << "\n"
        << "'trochlea <command> --help' explains each command. Files use mm, degrees, N, kg.\n";
 }
@@ -42,7 +43,8 @@ int main(int argc, char** argv) {
     if (command == "geometry") return trochlea::app::geometryCommand(args);
     if (command == "study") return trochlea::app::studyCommand(args);
     if (command == "compare") return trochlea::app::compareCommand(args);
+    if (command == "plot") return trochlea::app::plotCommand(args);
     std::cerr << "trochlea: unknown command '" << command
-              << "' (commands: run, check, geometry, study, compare; see --help)\n";
+              << "' (commands: run, check, geometry, study, compare, plot; see --help)\n";
     return 1;
 }

@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
-# The main job: install, build, and run the quasi-static passive flexion 0-120 deg of the built-in knee.
+# The main job: install, build, and run the patellar-component study (after Kebbach et al. 2020: button thickness,
+# position and orientation, 23 cases) on the built-in knee with 2 threads; prints where the summary and figures
+# are. Idempotent: packages are installed only when missing, the build is incremental, the study is run afresh.
+# Usage: run-default.sh [OUT_DIR]   (default out/kebbach). TROCHLEA_JOBS sets the build and study threads.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/install-deps.sh"
 bash "$root/scripts/build.sh"
-out=${1:-$root/out/default}
-"$root/build/app/trochlea" run "$root/data/models/default.yaml" --activity sweep --flexion 0:120:1 --out "$out"
-echo "results: $out/results.csv"
+out=${1:-$root/out/kebbach}
+jobs=${TROCHLEA_JOBS:-2}
+status=0
+"$root/build/app/trochlea" study "$root/data/studies/kebbach_patellar_component.yaml" --jobs "$jobs" --out "$out" \
+  || status=$?
+# Status 3: some case failed (its reason is in cases.csv); the summary and figures of the others are written.
+if [[ $status -ne 0 && $status -ne 3 ]]; then exit "$status"; fi
+echo "cases:   $out/cases.csv (status and reason of each case), tables in $out/cases/"
+echo "summary: $out/summary.csv (peak, where, % change and RMSE vs nominal per case and output)"
+echo "figures: $out/figures/ (curves_<output>.svg: every case against flexion; radar_rmse_<output>.svg)"
+if [[ $status -eq 3 ]]; then echo "note: some cases failed; see $out/cases.csv"; fi

@@ -34,5 +34,10 @@ check "run a short sweep" 0 "rows written" "$exe" run --flexion 0:30:15 --out "$
 rows=$(grep -vc '^#' "$scratch/run/results.csv")
 [[ $rows -eq 4 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL results.csv has $rows lines, want header + 3"; }
 grep -q '^# units: lengths mm' "$scratch/run/results.csv" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL no units header"; }
+check "plot --help" 0 "usage: trochlea plot" "$exe" plot --help
+check "plot a result column" 0 "plot: 1 column" "$exe" plot "$scratch/run/results.csv" --y pf_contact_total_N --out "$scratch/run/pf.svg"
+grep -q '<svg' "$scratch/run/pf.svg" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL plot wrote no SVG"; }
+check "plot an unknown column" 2 "no such column" "$exe" plot "$scratch/run/results.csv" --y nope --out "$scratch/run/x.svg"
+check "study time limit must be positive" 1 "--case-time-limit must be > 0" "$exe" study x.yaml --out "$scratch/s" --case-time-limit 0
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

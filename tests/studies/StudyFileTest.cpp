@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 
 namespace trochlea {
 namespace {
@@ -198,6 +200,40 @@ TEST(StudyFile, NamedCaseSetsSeveralParametersTogether) {
                         "model rejects patellar_button.builtin.base_diametr_mm = 40: ", 0), 0u) << bad;
     EXPECT_NE(bad.find("unknown key"), std::string::npos) << bad;
     EXPECT_NE(errorOf("variations:\n  - case: {name: x, set: {}}\n").find("at least one"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+// Every study shipped in data/studies parses and validates against its base model as it is.
+TEST(StudyFile, ShippedStudiesLoad) {
+    const std::map<std::string, std::size_t> expected = {{"kebbach_patellar_component.yaml", 23},
+                                                         {"michaud_alignment_quadriceps.yaml", 9},
+                                                         {"customised_tkr_dome_pfcl.yaml", 8},
+                                                         {"heegaard_passive_flexion.yaml", 1}};
+    std::size_t n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(test::dataDir() + "/studies")) {
+        if (e.path().extension() != ".yaml") continue;
+        const std::string name = e.path().filename().string();
+        SCOPED_TRACE(name);
+        Study s;
+        ASSERT_NO_THROW(s = loadStudyFile(e.path().string()));
+        ASSERT_TRUE(expected.count(name)) << "a study file this test does not know";
+        EXPECT_EQ(s.cases.size(), expected.at(name));
+        EXPECT_EQ(s.activity, "sweep");
+        ++n;
+    }
+    EXPECT_EQ(n, expected.size());
+    const Study m = loadStudyFile(test::dataDir() + "/studies/michaud_alignment_quadriceps.yaml");
+    EXPECT_EQ(m.cases.back().name, "quadriceps_ASIS");
+    EXPECT_NEAR(m.sweep.flexion_from, 10 * M_PI / 180, 1e-12);
+    EXPECT_NEAR(m.sweep.flexion_to, 80 * M_PI / 180, 1e-12);
+    const Study h = loadStudyFile(test::dataDir() + "/studies/heegaard_passive_flexion.yaml");
+    EXPECT_NEAR(h.cases[0].model.quadriceps.force_N, 40, 1e-12);
+    EXPECT_NEAR(h.sweep.flexion_to, 135 * M_PI / 180, 1e-12);
 }
 
 }  // namespace
