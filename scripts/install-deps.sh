@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(build-essential cmake git pkg-config
   libsimbody-dev libeigen3-dev libassimp-dev libembree-dev libboost-program-options-dev
-  libyaml-cpp-dev libtinyxml2-dev libtbb-dev libgtest-dev libbenchmark-dev)
+  libyaml-cpp-dev libtinyxml2-dev libtbb-dev libgtest-dev libbenchmark-dev
+  librsvg2-bin)  # rsvg-convert: PNG copies of the study figures (scripts/run-default.sh)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

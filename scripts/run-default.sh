@@ -14,7 +14,12 @@ status=0
   || status=$?
 # Status 3: some case failed (its reason is in cases.csv); the summary and figures of the others are written.
 if [[ $status -ne 0 && $status -ne 3 ]]; then exit "$status"; fi
+# PNG copies of the SVG figures (librsvg's rsvg-convert; the same SVG gives the same PNG).
+if command -v rsvg-convert >/dev/null; then
+  find "$out/figures" -name '*.svg' -print0 | xargs -0 -r -n1 -P "$jobs" sh -c 'rsvg-convert "$0" -o "${0%.svg}.png"'
+fi
 echo "cases:   $out/cases.csv (status and reason of each case), tables in $out/cases/"
 echo "summary: $out/summary.csv (peak, where, % change and RMSE vs nominal per case and output)"
-echo "figures: $out/figures/ (curves_<output>.svg: every case against flexion; radar_rmse_<output>.svg)"
+echo "figures: $out/figures/ (SVG and PNG: curves_<output>: every case against flexion; radar_rmse_<output>;"
+echo "         bars_peak_change_<output>; factors/<factor>__<output>: the nominal and one factor's cases)"
 if [[ $status -eq 3 ]]; then echo "note: some cases failed; see $out/cases.csv"; fi

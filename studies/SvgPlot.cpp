@@ -112,12 +112,14 @@ void svgOpen(std::ostringstream& o, double width, double height, const std::stri
 }
 
 // Plot area, grid, ticks and axis labels, with the exact limits as data-* attributes.
-void drawAxes(std::ostringstream& o, const Frame& f, const std::string& x_label, const std::string& y_label) {
+void drawAxes(std::ostringstream& o, const Frame& f, const std::string& x_label, const std::string& y_label,
+              bool y_ticks = true) {
     o << "<g class=\"axes\" data-x-min=\"" << exact(f.x.lo) << "\" data-x-max=\"" << exact(f.x.hi)
       << "\" data-y-min=\"" << exact(f.y.lo) << "\" data-y-max=\"" << exact(f.y.hi) << "\">\n";
     o << "<rect class=\"plot-area\" x=\"" << num(f.left) << "\" y=\"" << num(f.top) << "\" width=\"" << num(f.width)
       << "\" height=\"" << num(f.height) << "\" fill=\"none\" stroke=\"black\"/>\n";
-    const auto xt = ticks(f.x), yt = ticks(f.y);
+    const auto xt = ticks(f.x);
+    const auto yt = y_ticks ? ticks(f.y) : std::vector<double>{};
     const int xd = tickDigits(xt), yd = tickDigits(yt);
     for (const double t : xt) {
         const double x = f.px(t);
@@ -251,7 +253,11 @@ std::string renderLinePlotSvg(const LinePlot& plot) {
         for (const auto& n : empty) names += (names.empty() ? "" : ", ") + n;
         o << "<text class=\"no-data-note\" x=\"" << num(f.left + f.width / 2) << "\" y=\"" << num(f.top + 18)
           << "\" text-anchor=\"middle\" fill=\"#c00000\">"
-          << escape(plot.series.empty() ? std::string("no data") : "no data: " + names) << "</text>\n";
+          << escape(plot.series.empty() ? std::string("no data")
+                    : names.size() <= 80 ? "no data: " + names
+                                         : "no data for " + std::to_string(empty.size()) +
+                                               " series (dashed in the legend)")
+          << "</text>\n";
     }
     o << "</svg>\n";
     return o.str();
@@ -383,6 +389,50 @@ std::string renderHeatMapSvg(const HeatMapPlot& plot) {
     if (any_nan)
         o << "<text class=\"no-data-note\" x=\"" << num(f.left) << "\" y=\"" << num(f.top - 8)
           << "\" fill=\"#c00000\">grey cells: no value</text>\n";
+    o << "</svg>\n";
+    return o.str();
+}
+
+std::string renderBarChartSvg(const BarChart& chart) {
+    if (chart.labels.size() != chart.values.size())
+        throw std::invalid_argument("bar chart: " + std::to_string(chart.labels.size()) + " labels but " +
+                                    std::to_string(chart.values.size()) + " values");
+    std::vector<double> range = chart.values;
+    range.push_back(0);
+    std::size_t longest = 0;
+    for (const auto& l : chart.labels) longest = std::max(longest, l.size() + 6);
+    Frame f;
+    f.left = std::max(120.0, 20 + 6.5 * longest);
+    f.width = 520;
+    const double row = 18;
+    f.height = std::max(60.0, row * chart.labels.size());
+    f.x = limitsOf(range);
+    f.y = {0, std::max<double>(1, chart.labels.size())};
+    bool any = false;
+    std::ostringstream o;
+    svgOpen(o, f.left + f.width + 40, f.top + f.height + 60, chart.title);
+    drawAxes(o, f, chart.value_label, "", false);
+    const double x0 = f.px(0);
+    o << "<line class=\"zero\" x1=\"" << num(x0) << "\" y1=\"" << num(f.top) << "\" x2=\"" << num(x0) << "\" y2=\""
+      << num(f.top + f.height) << "\" stroke=\"black\"/>\n";
+    o << "<g class=\"bars\">\n";
+    for (std::size_t k = 0; k < chart.labels.size(); ++k) {
+        const double v = chart.values[k], yc = f.top + row * (k + 0.5);
+        const bool ok = std::isfinite(v);
+        any |= ok;
+        o << "<text class=\"bar-label\" x=\"" << num(f.left - 6) << "\" y=\"" << num(yc + 4)
+          << "\" text-anchor=\"end\"" << (ok ? "" : " fill=\"#c00000\"") << ">" << escape(chart.labels[k])
+          << (ok ? "" : " (n/a)") << "</text>\n";
+        if (!ok) continue;
+        const double x1 = f.px(v);
+        o << "<rect class=\"bar\" data-label=\"" << escape(chart.labels[k]) << "\" x=\"" << num(std::min(x0, x1))
+          << "\" y=\"" << num(yc - row * 0.35) << "\" width=\"" << num(std::abs(x1 - x0)) << "\" height=\""
+          << num(row * 0.7) << "\" fill=\"" << (v < 0 ? "#1f6fb4" : "#e3731c") << "\"/>\n";
+    }
+    o << "</g>\n";
+    if (!any)
+        o << "<text class=\"no-data-note\" x=\"" << num(f.left + f.width / 2) << "\" y=\"" << num(f.top + 18)
+          << "\" text-anchor=\"middle\" fill=\"#c00000\">no data</text>\n";
     o << "</svg>\n";
     return o.str();
 }

@@ -49,7 +49,9 @@ void expectSameFiles(const std::string& a, const std::string& b) {
         if (e.is_regular_file()) {
             EXPECT_TRUE(fs::exists(fs::path(a) / fs::relative(e.path(), b))) << e.path();
         }
-    EXPECT_EQ(n, 3 + 1 + 1 + 8 + 16);  // case tables, cases.csv, summary.csv, 8 curves files, 16 SVG figures
+    // Case tables, cases.csv, summary.csv, 8 curves files; figures: per output curves, radar and bars (24), and
+    // the one factor's figures for PF contact force, shift, tilt and spin (4).
+    EXPECT_EQ(n, 3 + 1 + 1 + 8 + 24 + 4);
 }
 
 StudyRunReport run(const Study& s, const std::string& dir, int jobs, bool resume = false,
@@ -95,6 +97,11 @@ TEST(StudyRunner, IdenticalFilesAtOneAndTwoThreads) {
     const CsvTable curves = readCsvTable(a + "/curves_pf_contact_total_N.csv");
     EXPECT_EQ(curves.columns(), (std::vector<std::string>{"flexion_deg", "nominal", "force_N-10", "force_N+10"}));
     EXPECT_EQ(curves.column("force_N+10"), plus.column("pf_contact_total_N"));
+    // The factor's figure holds the nominal (bold) and both settings of the factor.
+    const std::string factor = slurp(a + "/figures/factors/force_N__pf_contact_total_N.svg");
+    for (const char* c : {"data-label=\"nominal\" data-highlight=\"true\"", "data-label=\"force_N-10\"",
+                          "data-label=\"force_N+10\""})
+        EXPECT_NE(factor.find(c), std::string::npos) << c;
 }
 
 TEST(StudyRunner, FailedCaseIsReportedAndTheOthersFinish) {

@@ -238,6 +238,36 @@ TEST(SvgPlot, HeatMapCellsColourBarAndMark) {
     EXPECT_THROW(renderHeatMapSvg(h), std::invalid_argument);
 }
 
+TEST(SvgPlot, BarChartBarsStartAtZeroAndSpanTheValueAxis) {
+    BarChart b;
+    b.title = "peak change";
+    b.value_label = "change of the peak (%)";
+    b.labels = {"thickness_mm-2", "thickness_mm+2", "failed", "tilt_deg+5"};
+    b.values = {-31, 27.4, kNaN, 0.5};
+    Doc d(renderBarChartSvg(b));
+    const auto axes = byClass(d, "axes");
+    ASSERT_EQ(axes.size(), 1u);
+    EXPECT_DOUBLE_EQ(axes[0]->DoubleAttribute("data-x-min"), -31);
+    EXPECT_DOUBLE_EQ(axes[0]->DoubleAttribute("data-x-max"), 27.4);
+    const auto area = byClass(d, "plot-area")[0];
+    const double left = area->DoubleAttribute("x"), right = left + area->DoubleAttribute("width");
+    const double zero = left + 31 / 58.4 * (right - left);
+    const auto bars = byClass(d, "bar");
+    ASSERT_EQ(bars.size(), 3u);  // no bar for NaN
+    const auto x0 = [](const auto* r) { return r->DoubleAttribute("x"); };
+    const auto x1 = [](const auto* r) { return r->DoubleAttribute("x") + r->DoubleAttribute("width"); };
+    EXPECT_NEAR(x0(bars[0]), left, kPixel);  // -31: from the left edge to zero
+    EXPECT_NEAR(x1(bars[0]), zero, 2 * kPixel);
+    EXPECT_NEAR(x0(bars[1]), zero, kPixel);  // 27.4: from zero to the right edge
+    EXPECT_NEAR(x1(bars[1]), right, 2 * kPixel);
+    EXPECT_NEAR(x1(bars[2]) - x0(bars[2]), 0.5 / 58.4 * (right - left), 2 * kPixel);
+    EXPECT_NE(allText(d).find("failed (n/a)"), std::string::npos);
+    // All positive values: the axis still starts at 0.
+    Doc p(renderBarChartSvg(BarChart{"", "", {"a", "b"}, {2, 5}}));
+    EXPECT_DOUBLE_EQ(byClass(p, "axes")[0]->DoubleAttribute("data-x-min"), 0);
+    EXPECT_THROW(renderBarChartSvg(BarChart{"", "", {"a"}, {}}), std::invalid_argument);
+}
+
 TEST(StudyFigures, AxisLabelsCarryTheOutputUnit) {
     EXPECT_EQ(outputAxisLabel("pf_contact_total_N"), "PF contact total (N)");
     EXPECT_EQ(outputAxisLabel("patella_shift_mm"), "patella shift (mm)");
