@@ -32,3 +32,8 @@ variations:
         - {path: patellar_button.tilt_deg, delta: 5}
         - {path: patellar_button.spin_deg, delta: 5}
         - {path: patellar_button.flexion_deg, delta: 5}
+
+# The default outputs (docs/studies.md) and the central MPFL and LPFL bundles' forces (Kebbach: MPFL 3 x 2500 N,
+# LPFL 3 x 2000 N per unit strain).
+outputs: [pf_contact_total_N, pf_contact_medial_N, pf_contact_lateral_N, patella_shift_mm, patella_tilt_deg,
+          patella_spin_deg, boi, patellar_tendon_force_N, MPFL_central_force_N, LPFL_central_force_N]
