@@ -93,7 +93,7 @@ double baseNumber(const YamlValue& path_value, const YAML::Node& base, const std
 Draft offsetDraft(const std::string& path, double base, const YamlValue& at) {
     const double offset = at.number();
     Draft d{path, (offset < 0 ? "-" : "+") + shortestNumberText(std::abs(offset)),
-            YAML::Node(shortestNumberText(base + offset)), at.file(), at.key(), at.line()};
+            YAML::Node(shortestNumberText(base + offset)), at.file(), at.key(), at.line(), {}, "", true};
     return d;
 }
 
@@ -101,7 +101,7 @@ Draft valueDraft(const std::string& path, const YamlValue& at) {
     if (at.node().IsMap() || !at.node().IsDefined() || at.node().IsNull())
         at.fail("expected a model-file value (a number, text or [x, y, z]), got " + at.found());
     return Draft{path, "=" + sanitize(valueText(at.node(), "_")), YAML::Clone(at.node()), at.file(), at.key(),
-                 at.line()};
+                 at.line(), {}, "", true};
 }
 
 // A linked factor: `paths` (>= 2, distinct) all set to each of `values`, labelled by `name`.
