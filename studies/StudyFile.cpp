@@ -30,6 +30,9 @@ struct Draft {
     YAML::Node value;
     std::string file, key;
     int line = 0;
+    std::vector<std::string> also_paths;  // a linked factor (`paths`): the same value set at these too
+    std::string name;                     // the linked factor's label stem (its `name`)
+    bool in_case_name = true;             // false: a named case's further settings (the name says it once)
 };
 using Combination = std::vector<Draft>;
 
@@ -90,7 +93,7 @@ double baseNumber(const YamlValue& path_value, const YAML::Node& base, const std
 Draft offsetDraft(const std::string& path, double base, const YamlValue& at) {
     const double offset = at.number();
     Draft d{path, (offset < 0 ? "-" : "+") + shortestNumberText(std::abs(offset)),
-            YAML::Node(shortestNumberText(base + offset)), at.file(), at.key(), at.line()};
+            YAML::Node(shortestNumberText(base + offset)), at.file(), at.key(), at.line(), {}, "", true};
     return d;
 }
 
@@ -98,12 +101,41 @@ Draft valueDraft(const std::string& path, const YamlValue& at) {
     if (at.node().IsMap() || !at.node().IsDefined() || at.node().IsNull())
         at.fail("expected a model-file value (a number, text or [x, y, z]), got " + at.found());
     return Draft{path, "=" + sanitize(valueText(at.node(), "_")), YAML::Clone(at.node()), at.file(), at.key(),
-                 at.line()};
+                 at.line(), {}, "", true};
 }
 
-// A factor: path and exactly one of delta (-d, +d), offsets [...] (from the base value) or values [...].
+// A linked factor: `paths` (>= 2, distinct) all set to each of `values`, labelled by `name`.
+std::vector<Draft> parseLinkedFactor(YamlMap& f) {
+    const std::string name = sanitize(f.require<std::string>("name"));
+    if (name.empty()) f.at("name", "a label").fail("expected a non-empty label");
+    std::vector<std::string> paths;
+    for (const YamlValue& pv : f.sequence("paths", 2)) {
+        std::string p = pv.text();
+        if (std::find(paths.begin(), paths.end(), p) != paths.end()) pv.fail("'" + p + "' is listed twice");
+        paths.push_back(std::move(p));
+    }
+    std::vector<Draft> drafts;
+    for (const YamlValue& item : f.sequence("values", 1)) {
+        Draft d = valueDraft(paths.front(), item);
+        d.also_paths.assign(paths.begin() + 1, paths.end());
+        d.name = name;
+        drafts.push_back(std::move(d));
+    }
+    return drafts;
+}
+
+// A factor: path and exactly one of delta (-d, +d), offsets [...] (from the base value) or values [...]; or a
+// linked factor: paths, name and values.
 std::vector<Draft> parseFactor(const YamlValue& v, const YAML::Node& base) {
     YamlMap f(v);
+    if (f.exactlyOne({"path", "paths"}) == "paths") {
+        f.forbid("delta", "a factor with 'paths' takes 'values' only");
+        f.forbid("offsets", "a factor with 'paths' takes 'values' only");
+        for (const YamlValue& pv : f.sequence("paths", 2)) checkedPath(pv, base, true);
+        std::vector<Draft> drafts = parseLinkedFactor(f);
+        f.finish();
+        return drafts;
+    }
     const std::string kind = f.exactlyOne({"delta", "offsets", "values"});
     const YamlValue pv = f.at("path", "a model parameter path");
     const std::string path = checkedPath(pv, base, kind == "values");
@@ -138,11 +170,38 @@ Draft parseHold(const YamlValue& v, const YAML::Node& base) {
     return d;
 }
 
+// A named case: `name` and `set`, a mapping of parameter paths to model-file values, all in that one case.
+Combination parseNamedCase(const YamlValue& v, const YAML::Node& base) {
+    YamlMap m(v);
+    const std::string name = sanitize(m.require<std::string>("name"));
+    if (name.empty()) m.at("name", "a label").fail("expected a non-empty case name");
+    YamlMap set = m.map("set");
+    Combination c;
+    for (const auto& [path, value] : set.entries()) {
+        try {
+            YAML::Node copy = YAML::Clone(base);
+            setParameter(copy, path, YAML::Node(0));
+        } catch (const std::invalid_argument& e) {
+            value.fail(std::string("not a parameter of the base model: ") + e.what());
+        }
+        Draft d = valueDraft(path, value);
+        d.name = name;
+        d.suffix = "";
+        d.in_case_name = c.empty();
+        c.push_back(std::move(d));
+    }
+    if (c.empty()) set.fail("expected at least one 'path: value' entry");
+    m.finish();
+    return c;
+}
+
 std::vector<Combination> parseVariation(const YamlValue& item, const YAML::Node& base) {
     YamlMap m(item);
-    const std::string kind = m.exactlyOne({"ofat", "grid", "couple"});
+    const std::string kind = m.exactlyOne({"ofat", "grid", "couple", "case"});
     std::vector<Combination> out;
-    if (kind == "ofat") {
+    if (kind == "case") {
+        out.push_back(parseNamedCase(m.at("case", "a named case: {name, set: {path: value, ...}}"), base));
+    } else if (kind == "ofat") {
         for (const Draft& d : parseFactor(m.at("ofat", "a factor"), base)) out.push_back({d});
     } else if (kind == "grid") {
         out.push_back({});
@@ -266,6 +325,8 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
                 base["activity"] = YAML::Clone(av.node());
     }
 
+    study.case_time_limit_s = top.number("case_time_limit_s", "s", NumberRange::positive(), 0.0);
+
     std::vector<YamlValue> output_values;
     if (const auto outs = top.find("outputs")) {
         output_values = outs->sequence(1);
@@ -281,7 +342,8 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
 
     std::set<std::string> paths;
     for (const auto& c : combos)
-        for (const auto& d : c) paths.insert(d.path);
+        for (const auto& d : c)
+            if (d.name.empty()) paths.insert(d.path);
     const auto labels = pathLabels(paths);
 
     const auto parseCase = [&](const std::vector<ParameterSetting>& settings) {
@@ -293,13 +355,16 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
     for (const Combination& c : combos) {
         StudyCase sc;
         for (const Draft& d : c) {
-            sc.settings.push_back({d.path, labels.at(d.path) + d.suffix, d.value, d.file, d.line, d.key});
-            sc.name += (sc.name.empty() ? "" : "__") + sc.settings.back().label;
+            const std::string label = (d.name.empty() ? labels.at(d.path) : d.name) + d.suffix;
+            sc.settings.push_back({d.path, label, d.value, d.file, d.line, d.key});
+            for (const auto& p : d.also_paths) sc.settings.push_back({p, label, d.value, d.file, d.line, d.key});
+            if (d.in_case_name) sc.name += (sc.name.empty() ? "" : "__") + label;
         }
         if (sc.settings.empty()) sc.name = "nominal";
         if (!names.insert(sc.name).second) continue;  // the same case from two variations
         for (const auto& s : sc.settings) {
-            if (!checked.insert(s.label).second) continue;
+            if (sc.settings.size() > 1 && s.label == sc.name) continue;  // a named case: checked as a whole
+            if (!checked.insert(s.path + " " + s.label).second) continue;
             try {
                 parseCase({s});
             } catch (const InputError& e) {

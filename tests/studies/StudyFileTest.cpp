@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 
 namespace trochlea {
 namespace {
@@ -125,6 +127,113 @@ TEST(StudyFile, BadHeaderAndActivity) {
     EXPECT_EQ(err("name: t\nbase_model: default.yaml\nactivity: {type: sweep, flexion_deg: {from: 9, to: 0, "
                   "step: 1}}\nvariations: []\n"),
               "t.yaml:3: key 'activity.flexion_deg': expected 'to' > 'from', got from 9, to 0");
+}
+
+}  // namespace
+}  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+TEST(StudyFile, CaseTimeLimit) {
+    EXPECT_EQ(parse("variations: []\n").case_time_limit_s, 0);
+    EXPECT_EQ(parse("variations: []\ncase_time_limit_s: 30\n").case_time_limit_s, 30);
+    EXPECT_EQ(errorOf("variations: []\ncase_time_limit_s: 0\n"),
+              "t.yaml:5: key 'case_time_limit_s': expected a number > 0 in s, got '0'");
+}
+
+}  // namespace
+}  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+TEST(StudyFile, LinkedFactorSetsEveryPathToEachValue) {
+    const Study s = parse("variations:\n  - ofat:\n      name: pfl_prestrain\n"
+                          "      paths:\n        - ligaments[MPFL_distal].reference_strain\n"
+                          "        - ligaments[LPFL_distal].reference_strain\n"
+                          "      values: [0.1, 0.001]\n");
+    ASSERT_EQ(s.cases.size(), 3u);
+    EXPECT_EQ(s.cases[1].name, "pfl_prestrain=0.1");
+    EXPECT_EQ(s.cases[2].name, "pfl_prestrain=0.001");
+    ASSERT_EQ(s.cases[1].settings.size(), 2u);
+    int n = 0;
+    for (const auto& b : s.cases[1].model.bundles)
+        if (b.name == "MPFL_distal" || b.name == "LPFL_distal") {
+            EXPECT_DOUBLE_EQ(b.reference_strain.value_or(-1), 0.1) << b.name;
+            ++n;
+        }
+    EXPECT_EQ(n, 2);
+    EXPECT_EQ(errorOf("variations:\n  - ofat: {name: x, paths: [quadriceps.force_N, quadriceps.force_N], "
+                      "values: [1]}\n"),
+              "t.yaml:5: key 'variations[0].ofat.paths[1]': 'quadriceps.force_N' is listed twice");
+    EXPECT_NE(errorOf("variations:\n  - ofat: {name: x, paths: [quadriceps.force_N, tibial_insert.varus_valgus_deg], "
+                      "delta: 1}\n").find("a factor with 'paths' takes 'values' only"), std::string::npos);
+    EXPECT_NE(errorOf("variations:\n  - ofat: {paths: [quadriceps.force_N, tibial_insert.varus_valgus_deg], "
+                      "values: [1]}\n").find("key 'variations[0].ofat.name'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+TEST(StudyFile, NamedCaseSetsSeveralParametersTogether) {
+    const Study s = parse("variations:\n  - case:\n      name: large_dome\n      set:\n"
+                          "        patellar_button.builtin.base_diameter_mm: 40\n"
+                          "        patellar_button.builtin.dome_height_mm: 10.5\n"
+                          "  - ofat: {path: quadriceps.force_N, delta: 10}\n");
+    ASSERT_EQ(s.cases.size(), 4u);
+    EXPECT_EQ(s.cases[1].name, "large_dome");
+    ASSERT_EQ(s.cases[1].settings.size(), 2u);
+    EXPECT_EQ(s.cases[1].describeSettings(),
+              "patellar_button.builtin.base_diameter_mm = 40; patellar_button.builtin.dome_height_mm = 10.5");
+    EXPECT_EQ(s.cases[2].name, "force_N-10");
+    // A dome higher than its base radius is valid only with the larger base: checked as a whole case.
+    EXPECT_NO_THROW(parse("variations:\n  - case:\n      name: tall\n      set:\n"
+                          "        patellar_button.builtin.base_diameter_mm: 40\n"
+                          "        patellar_button.builtin.dome_height_mm: 19\n"));
+    const std::string bad = errorOf("variations:\n  - case:\n      name: x\n      set:\n"
+                                    "        patellar_button.builtin.base_diametr_mm: 40\n");
+    EXPECT_EQ(bad.rfind("t.yaml:8: key 'variations[0].case.set.patellar_button.builtin.base_diametr_mm': the "
+                        "model rejects patellar_button.builtin.base_diametr_mm = 40: ", 0), 0u) << bad;
+    EXPECT_NE(bad.find("unknown key"), std::string::npos) << bad;
+    EXPECT_NE(errorOf("variations:\n  - case: {name: x, set: {}}\n").find("at least one"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+// Every study shipped in data/studies parses and validates against its base model as it is.
+TEST(StudyFile, ShippedStudiesLoad) {
+    const std::map<std::string, std::size_t> expected = {{"kebbach_patellar_component.yaml", 23},
+                                                         {"michaud_alignment_quadriceps.yaml", 9},
+                                                         {"customised_tkr_dome_pfcl.yaml", 8},
+                                                         {"heegaard_passive_flexion.yaml", 1}};
+    std::size_t n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(test::dataDir() + "/studies")) {
+        if (e.path().extension() != ".yaml") continue;
+        const std::string name = e.path().filename().string();
+        SCOPED_TRACE(name);
+        Study s;
+        ASSERT_NO_THROW(s = loadStudyFile(e.path().string()));
+        ASSERT_TRUE(expected.count(name)) << "a study file this test does not know";
+        EXPECT_EQ(s.cases.size(), expected.at(name));
+        EXPECT_EQ(s.activity, "sweep");
+        ++n;
+    }
+    EXPECT_EQ(n, expected.size());
+    const Study m = loadStudyFile(test::dataDir() + "/studies/michaud_alignment_quadriceps.yaml");
+    EXPECT_EQ(m.cases.back().name, "quadriceps_ASIS");
+    EXPECT_NEAR(m.sweep.flexion_from, 10 * M_PI / 180, 1e-12);
+    EXPECT_NEAR(m.sweep.flexion_to, 80 * M_PI / 180, 1e-12);
+    const Study h = loadStudyFile(test::dataDir() + "/studies/heegaard_passive_flexion.yaml");
+    EXPECT_NEAR(h.cases[0].model.quadriceps.force_N, 40, 1e-12);
+    EXPECT_NEAR(h.sweep.flexion_to, 135 * M_PI / 180, 1e-12);
 }
 
 }  // namespace
