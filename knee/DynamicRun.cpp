@@ -89,6 +89,11 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
     none.iterations = -1;
     for (int k = 0; k <= samples; ++k) {
         const double t = k * settings.sample_interval_s;
+        if (k > 0 && settings.time_limit_passed && settings.time_limit_passed()) {
+            result.ok = false;
+            result.failure = "time limit reached " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion));
+            return;
+        }
         if (k > 0) {
             try {
                 const SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(t);

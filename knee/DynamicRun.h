@@ -31,6 +31,7 @@ struct DynamicRunSettings {
     bool stop_on_lift_off = true;
     double lift_off_min_load_N = 20;   // a condyle lifts off: zero load while the other carries more than this
     double dislocation_boi = 1.0;      // the patella dislocates: BOI beyond this (all of it lateral of the sulcus)
+    std::function<bool()> time_limit_passed;  // checked between samples (a study case's time limit); may be empty
 };
 
 // Integrates from the knee's working state (time reset to 0) to duration_s, appending one row per sample to

@@ -118,7 +118,7 @@ KneeModel::KneeModel(ModelDescription description)
         const BodyMesh femoral{matter_.Ground().getMobilizedBodyIndex(), implants_.X_FM_femoral, femoralScene_};
         auto* tf = new ElasticFoundationContactForce(matter_, insert, femoral, tfOptions(*desc_.tf_contact, desc_.side),
                                                      EfCasting::First, tibia_.getMobilizedBodyIndex());
-        Force::Custom(forces_, tf);
+        tfContactIndex_ = Force::Custom(forces_, tf).getForceIndex();
         tfContact_ = tf;
     }
 
@@ -178,6 +178,14 @@ void KneeModel::setQuadricepsLaw(std::shared_ptr<const QuadricepsMagnitudeLaw> l
 
 void KneeModel::setPatellaDamping(double rotational, double translational) {
     for (int i = 0; i < 6; ++i) patellaDampers_[i].setDamping(state_, i < 3 ? rotational : translational);
+}
+
+void KneeModel::enableTfContact(bool on) {
+    if (!tfContact_) return;
+    const Force& f = forces_.getForce(tfContactIndex_);
+    if (on == !f.isDisabled(state_)) return;
+    if (on) f.enable(state_);
+    else f.disable(state_);
 }
 
 void KneeModel::setTibiaDamping(double rotational, double translational) {

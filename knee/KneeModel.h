@@ -81,6 +81,9 @@ public:
     const std::vector<const BundleForce*>& bundles() const { return bundles_; }
     const std::vector<double>& slackLengths() const { return slackLengths_; }
     const QuadricepsForce& quadriceps() const { return *quadriceps_; }
+    // Switches the tibiofemoral contact force on or off in the working state (no effect without one): solves with
+    // the tibia prescribed leave it out, since it cannot move the patella.
+    void enableTfContact(bool on);
     // The tibiofemoral contact, or nullptr when the model has none.
     const ElasticFoundationContactForce* tfContact() const { return tfContact_; }
 
@@ -96,6 +99,7 @@ private:
     const SphereMeshContactForce* pfContact_ = nullptr;  // owned by the force subsystem
     QuadricepsForce* quadriceps_ = nullptr;  // owned by the force subsystem
     const ElasticFoundationContactForce* tfContact_ = nullptr;
+    SimTK::ForceIndex tfContactIndex_;
     SimTK::Force::Gravity gravity_;
     ForwardingFunction* flexionFunction_;  // owned by flexionConstraint_
     SimTK::Constraint::PrescribedMotion flexionConstraint_;

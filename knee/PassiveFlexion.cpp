@@ -49,7 +49,9 @@ ActivityResult PassiveFlexion::run(KneeModel& knee) {
     coeff[1] = s * from_;
     const SimTK::Function::Linear profile(coeff);
     knee.prescribeTibiaFlexion(&profile);
-    integrateAndRecord(knee, recorder, settings_, start.eq, result);
+    DynamicRunSettings settings = settings_;
+    settings.time_limit_passed = [this] { return deadlinePassed(); };
+    integrateAndRecord(knee, recorder, settings, start.eq, result);
     knee.prescribeTibiaFlexion(nullptr);
     return result;
 }

@@ -51,6 +51,13 @@ ActivityResult QuasiStaticSweep::runFreeTibia(KneeModel& knee) {
     const double quad_N = knee.quadricepsForce();
     std::vector<SimTK::Vec6> tib, pat;
     for (const double flexion : sweepAngles(sweep_)) {
+        if (deadlinePassed()) {
+            result.ok = false;
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "time limit reached before flexion %.2f deg", units::toDeg(flexion));
+            result.failure = buf;
+            break;
+        }
         const SimTK::Vec6 onPath = tibiaPoseToQ(tibiaPoseAt(d.tibia_path, flexion), d.side);
         SimTK::Vec6 gt = onPath, gp = knee.patellaQ();
         const std::size_t n = tib.size();
@@ -89,6 +96,13 @@ ActivityResult QuasiStaticSweep::runPrescribedTibia(KneeModel& knee) {
     result.table = recorder.makeTable(name());
     PatellaEquilibriumSolver solver(knee);
     const Side side = knee.description().side;
+    // The tibia is prescribed, so the tibiofemoral contact cannot move the patella: it is left out of the solves
+    // and evaluated only for the record.
+    struct TfOff {
+        KneeModel& k;
+        explicit TfOff(KneeModel& kk) : k(kk) { k.enableTfContact(false); }
+        ~TfOff() { k.enableTfContact(true); }
+    };
 
     std::vector<SimTK::Vec6> solutions;
     for (const double flexion : sweepAngles(sweep_)) {
@@ -103,8 +117,12 @@ ActivityResult QuasiStaticSweep::runPrescribedTibia(KneeModel& knee) {
         SimTK::Vec6 guess = knee.patellaQ();
         if (solutions.size() >= 2) guess = 2 * solutions.back() - solutions[solutions.size() - 2];
         else if (solutions.size() == 1) guess = solutions.back();
-        EquilibriumReport rep = solver.solve(guess);
-        if (!rep.converged && !solutions.empty()) rep = solver.solve(solutions.back());
+        EquilibriumReport rep;
+        {
+            const TfOff off(knee);
+            rep = solver.solve(guess);
+            if (!rep.converged && !solutions.empty()) rep = solver.solve(solutions.back());
+        }
         result.table.addRow(recorder.sample(knee, rep));
         if (!rep.converged) {
             result.ok = false;

@@ -136,7 +136,9 @@ ActivityResult SeatedExtension::run(KneeModel& knee) {
     }
     knee.setState(startState);
     knee.setQuadricepsLaw(std::make_shared<TrackingQuadriceps>(knee, profile_, grid, force));
-    integrateAndRecord(knee, recorder, settings_, start.eq, result);
+    DynamicRunSettings settings = settings_;
+    settings.time_limit_passed = [this] { return deadlinePassed(); };
+    integrateAndRecord(knee, recorder, settings, start.eq, result);
     knee.setQuadricepsLaw(nullptr);
 
     // Tracking error over the samples written.
