@@ -7,6 +7,7 @@
 #include "bodies/ParametricFemoralComponent.h"
 #include "bodies/ParametricTibialInsert.h"
 #include "bodies/SphereFit.h"
+#include "bodies/TrochlearGroove.h"
 
 namespace trochlea {
 
@@ -36,6 +37,12 @@ ImplantGeometry buildImplantGeometry(const ModelDescription& model) {
     }
     g.X_FM_femoral = femoralPlacementTransform(fc.placement, side) * fc.mesh.X_BM;
     for (const auto& p : sulcus_M) g.sulcus_F.push_back(g.X_FM_femoral * p);
+    if (g.sulcus_F.empty() && !builtin(fc.mesh)) {
+        // A mesh part without a given sulcus: find the groove on the mesh placed in the femur frame.
+        TriangleMesh femoral_F = g.femoral_M;
+        for (auto& v : femoral_F.vertices) v = g.X_FM_femoral * v;
+        g.sulcus_F = findTrochlearSulcus(femoral_F);
+    }
 
     const TibialInsert& ti = model.tibial_insert;
     g.tibial_M = builtin(ti.mesh) ? forSide(makeTibialInsert(ti.builtin.value_or(TibialInsertParams{})), side)

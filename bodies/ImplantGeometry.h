@@ -24,7 +24,8 @@ struct ImplantGeometry {
 // Generates the built-in parts (mirrored in Z for a left knee; default parameters when none are given) or loads
 // the files (MeshSource), and places them: X_BM_placed = placement * mesh.X_BM. The button's sphere is analytic
 // for the built-in part and fitted (fitArticularSphere) for a file. The sulcus is the model's trochlear_sulcus_M
-// when given, else the built-in one, else empty. Throws InputError for bad files or parameters.
+// when given, else the built-in one, else found on the mesh (findTrochlearSulcus; empty if it finds no groove).
+// Throws InputError for bad files or parameters.
 ImplantGeometry buildImplantGeometry(const ModelDescription& model);
 
 }  // namespace trochlea

@@ -251,10 +251,16 @@ void MeshScene::fitCurvatures(const MeshSceneOptions& options) {
     }
 }
 
-SurfaceCurvature MeshScene::curvatureAt(int t, const Vec3& w, const Vec3& normal_M) const {
+SimTK::SymMat33 MeshScene::shapeOperatorAt(int t, const Vec3& w) const {
     const auto& idx = weldedTri_[t];
-    const SimTK::SymMat33 S =
-        w[0] * vertexShape_[idx[0]] + w[1] * vertexShape_[idx[1]] + w[2] * vertexShape_[idx[2]];
+    return w[0] * vertexShape_[idx[0]] + w[1] * vertexShape_[idx[1]] + w[2] * vertexShape_[idx[2]];
+}
+
+SurfaceCurvature MeshScene::curvatureAt(int t, const Vec3& w, const Vec3& normal_M) const {
+    return principalCurvatures(shapeOperatorAt(t, w), normal_M);
+}
+
+SurfaceCurvature MeshScene::principalCurvatures(const SimTK::SymMat33& S, const Vec3& normal_M) {
     const Vec3 t1 = perpendicular(normal_M), t2 = SimTK::cross(normal_M, t1);
     const Vec3 St1 = S * t1, St2 = S * t2;
     const double m00 = SimTK::dot(t1, St1), m01 = SimTK::dot(t1, St2), m11 = SimTK::dot(t2, St2);

@@ -65,6 +65,10 @@ public:
     // Principal curvatures at a point of triangle t with barycentric weights w (of vertices a, b, c): the
     // vertices' shape operators interpolated, then restricted to the plane perpendicular to unit normal_M.
     SurfaceCurvature curvatureAt(int t, const SimTK::Vec3& w, const SimTK::Vec3& normal_M) const;
+    // The shape operator interpolated at a point of triangle t with barycentric weights w (mesh frame, 1/m).
+    SimTK::SymMat33 shapeOperatorAt(int t, const SimTK::Vec3& w) const;
+    // Principal curvatures of shape operator S restricted to the plane perpendicular to unit normal_M.
+    static SurfaceCurvature principalCurvatures(const SimTK::SymMat33& S, const SimTK::Vec3& normal_M);
 
 private:
     void weldAndConnect();

@@ -43,7 +43,8 @@ void SphereMeshContactForce::computeInto(const SimTK::State& state, bool withVel
     const Vec3 centre_M = ~X_GM * centre_G;
     const Vec3 capAxis_M = ~X_GM.R() * (X_GP.R() * params_.cap_axis_P);
 
-    findSphereContacts(*scene_, centre_M, params_.radius, capAxis_M, capCos_, workspace_, regions_M_);
+    findSphereContacts(*scene_, centre_M, params_.radius, capAxis_M, capCos_, workspace_, regions_M_,
+                       params_.region_summary);
     if (regions_M_.empty()) return;
 
     const Vec3 vCentre_G = withVelocity ? sphereMB.findStationVelocityInGround(state, params_.p_PS) : Vec3(0);

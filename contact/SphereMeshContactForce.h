@@ -21,6 +21,9 @@ struct SphereContactParams {
     double c_H = 0;                // Hunt-Crossley damping (s/m)
     bool use_mesh_curvature = true;    // elliptic Hertz with the surface's curvature, else sphere on a flat
     bool lateral_is_plus_z = true;     // a region with z > 0 in P is lateral (right knee); false mirrors
+    // Normal and curvature of each region (SphereMeshQuery.h): overlap-weighted means over its triangles (smooth
+    // in the pose, the default) or at the deepest point only (the faceted field, kept for comparison).
+    RegionSummary region_summary = RegionSummary::OverlapWeighted;
 };
 
 struct PfRegionResult {

@@ -61,6 +61,8 @@ bool collectCandidate(RTCPointQueryFunctionArguments* args) {
     return false;  // the query radius stays: we want every triangle within it
 }
 
+const double kCapFadeAngle = 3 * SimTK::Pi / 180;  // rad, RegionSummary::OverlapWeighted only
+
 int findRoot(std::vector<int>& parent, int i) {
     while (parent[i] != i) {
         parent[i] = parent[parent[i]];
@@ -72,7 +74,8 @@ int findRoot(std::vector<int>& parent, int i) {
 }  // namespace
 
 void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double radius, const Vec3& cap_axis_M,
-                        double cap_cos_half_angle, SphereQueryWorkspace& ws, std::vector<ContactRegion>& regions) {
+                        double cap_cos_half_angle, SphereQueryWorkspace& ws, std::vector<ContactRegion>& regions,
+                        RegionSummary summary) {
     regions.clear();
     ws.hits.clear();
     if (!(radius > 0)) return;
@@ -140,6 +143,7 @@ void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double rad
     }
     // One region per root; the deepest hit of each (ties: lower triangle index, the earlier hit).
     ws.regionOfRoot.assign(nh, -1);
+    ws.regionOfHit.resize(nh);
     for (int i = 0; i < nh; ++i) {
         const int r = findRoot(ws.parent, i);
         int& slot = ws.regionOfRoot[r];
@@ -148,6 +152,7 @@ void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double rad
             regions.emplace_back();
             regions.back().deepest_triangle = i;  // holds the hit index until filled in below
         }
+        ws.regionOfHit[i] = slot;
         ContactRegion& reg = regions[slot];
         ++reg.triangle_count;
         if (ws.hits[i].distSqr < ws.hits[reg.deepest_triangle].distSqr) reg.deepest_triangle = i;
@@ -165,11 +170,66 @@ void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double rad
         }
         reg.point_M = h.point_M;
         reg.depth = behind ? radius + d : radius - d;
-        const SurfaceCurvature k = scene.curvatureAt(h.triangle, h.bary, reg.normal_M);
-        reg.kappa1 = k.kappa1;
-        reg.kappa2 = k.kappa2;
-        reg.dir1_M = k.dir1_M;
+        if (summary == RegionSummary::DeepestPoint) {
+            const SurfaceCurvature k = scene.curvatureAt(h.triangle, h.bary, reg.normal_M);
+            reg.kappa1 = k.kappa1;
+            reg.kappa2 = k.kappa2;
+            reg.dir1_M = k.dir1_M;
+        }
         reg.deepest_triangle = h.triangle;
+    }
+    if (summary == RegionSummary::OverlapWeighted) {
+        // Weighted sums per region, in hit (triangle) order: deterministic.
+        const int nr = static_cast<int>(regions.size());
+        ws.weightSum.assign(nr, 0.0);
+        ws.normalSum.assign(nr, Vec3(0));
+        ws.shapeSum.assign(nr, SimTK::SymMat33(0));
+        // Cap rim: overlaps fade to zero over the outer kCapFadeAngle of the cap (smoothstep in the cosine), so
+        // that a triangle crossing the rim enters and leaves without a jump.
+        const double capHalf = cap_cos_half_angle > -1 ? std::acos(std::min(1.0, cap_cos_half_angle)) : SimTK::Pi;
+        const double fadeBand =
+            cap_cos_half_angle > -1 ? std::cos(std::max(0.0, capHalf - kCapFadeAngle)) - cap_cos_half_angle : 0.0;
+        ws.deepestOverlap.assign(nr, 0.0);
+        for (int i = 0; i < nh; ++i) {
+            const SphereQueryWorkspace::Hit& h = ws.hits[i];
+            const MeshScene::Triangle& T = scene.triangle(h.triangle);
+            const double d = std::sqrt(h.distSqr);
+            double fade = 1;
+            if (fadeBand > 0 && d > 0) {
+                const double x = (SimTK::dot(h.point_M - centre_M, cap_axis_M) / d - cap_cos_half_angle) / fadeBand;
+                const double t = std::clamp(x, 0.0, 1.0);
+                fade = t * t * (3 - 2 * t);
+            }
+            // Facing: 1 when the closest point is inside the face, falling to 0 as a face beyond a crest turns
+            // its back on the centre (its closest point then lies on the crest edge); continuous in the pose.
+            const double facing =
+                d > 1e-12 * radius ? std::max(0.0, SimTK::dot(centre_M - h.point_M, T.n) / d) : 1.0;
+            const double overlap = (radius - d) * fade;
+            const double area = 0.5 * SimTK::cross(T.b - T.a, T.c - T.a).norm();
+            const double w = area * overlap * overlap * facing;
+            const int slot = ws.regionOfHit[i];
+            if (overlap > ws.deepestOverlap[slot]) {
+                ws.deepestOverlap[slot] = overlap;
+                regions[slot].deepest_triangle = h.triangle;
+            }
+            ws.weightSum[slot] += w;
+            ws.normalSum[slot] += w * T.n;
+            ws.shapeSum[slot] += w * scene.shapeOperatorAt(h.triangle, h.bary);
+        }
+        for (int k = 0; k < nr; ++k) {
+            ContactRegion& reg = regions[k];
+            reg.depth = ws.deepestOverlap[k];
+            const double len = ws.normalSum[k].norm();
+            if (len > 0 && ws.weightSum[k] > 0) {
+                reg.normal_M = ws.normalSum[k] / len;
+                reg.point_M = centre_M - (radius - reg.depth) * reg.normal_M;
+            }
+            const SurfaceCurvature c = MeshScene::principalCurvatures(
+                ws.weightSum[k] > 0 ? ws.shapeSum[k] / ws.weightSum[k] : SimTK::SymMat33(0), reg.normal_M);
+            reg.kappa1 = c.kappa1;
+            reg.kappa2 = c.kappa2;
+            reg.dir1_M = c.dir1_M;
+        }
     }
     // Regions were created in order of their first (lowest-index) triangle; sort by deepest triangle as promised.
     std::sort(regions.begin(), regions.end(), [](const ContactRegion& x, const ContactRegion& y) {

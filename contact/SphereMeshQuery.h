@@ -20,6 +20,22 @@ struct ContactRegion {
     int deepest_triangle = -1;
 };
 
+// How a region's contact normal, point and curvature are taken from its triangles.
+//  - DeepestPoint: at the region's deepest point (closest point to the centre). On a faceted mesh this normal is
+//    the face normal over a face and rotates only over edges, and the deepest triangle (with its interpolated
+//    curvature) jumps where faces meet at a concave fold: the force field has kinks and jumps.
+//  - OverlapWeighted: the normal is the mean of the face normals of the region's triangles and the curvature the
+//    mean of their shape operators (at each triangle's closest point), each weighted by
+//    area * overlap^2 * facing, with overlap = radius - distance of the triangle from the centre and facing =
+//    max(0, cos of the angle between its face normal and the direction from its closest point to the centre). A
+//    triangle's weight and its slope vanish as it enters or leaves the ball, and its weight vanishes as it turns
+//    its back on the centre beyond a crest, so normal and curvature vary smoothly with the pose. With a cap limit,
+//    overlaps fade to zero (smoothstep in the cosine) over the outer 3 degrees of the cap, so contact sliding over
+//    the dome's rim fades out instead of jumping. The depth is the region's largest (faded) overlap, which is
+//    continuous; the point is centre - (radius - depth) * normal (the force passes through the centre). On a flat
+//    mesh well inside the cap both modes agree exactly.
+enum class RegionSummary { DeepestPoint, OverlapWeighted };
+
 // Scratch memory for findSphereContacts; reuse one per thread so that warmed-up calls allocate nothing.
 struct SphereQueryWorkspace {
     struct Hit {
@@ -32,6 +48,10 @@ struct SphereQueryWorkspace {
     std::vector<int> regionOfRoot;                // hit root -> region slot
     std::vector<unsigned> vertexStamp;            // welded vertex -> last query that saw it
     std::vector<int> vertexOwner;                 // welded vertex -> its first hit in that query
+    std::vector<int> regionOfHit;                 // hit -> region slot
+    std::vector<double> weightSum, deepestOverlap;  // per region (RegionSummary::OverlapWeighted)
+    std::vector<SimTK::Vec3> normalSum;
+    std::vector<SimTK::SymMat33> shapeSum;
     unsigned stamp = 0;
     const MeshScene* scene = nullptr;             // what the vertex arrays were sized for
     // Candidate cache (DESIGN.md section 9, "reuse last step's candidates"): the triangles within
@@ -52,6 +72,6 @@ struct SphereQueryWorkspace {
 // history (its candidate cache only saves BVH traversals).
 void findSphereContacts(const MeshScene& scene, const SimTK::Vec3& centre_M, double radius,
                         const SimTK::Vec3& cap_axis_M, double cap_cos_half_angle, SphereQueryWorkspace& workspace,
-                        std::vector<ContactRegion>& regions);
+                        std::vector<ContactRegion>& regions, RegionSummary summary = RegionSummary::DeepestPoint);
 
 }  // namespace trochlea

@@ -382,7 +382,8 @@ private:
                                     (part[1] ? part[1]->name : std::string("built-in")) + ", patellar button " +
                                     part[2]->name + "; their materials are the contact meshes' (E, nu) and feed "
                                     "the sphere-to-mesh Hertz contact of the foundation");
-        m_.import_notes.push_back("trochlear sulcus: not found from the mesh yet; BOI is NaN until it is given");
+        m_.import_notes.push_back("trochlear sulcus: found on the femoral component mesh (the groove's deepest "
+                                  "point on sections across the trochlea); BOI uses it");
         buttonLandmarks(*part[2]);
     }
 

@@ -73,7 +73,8 @@ TEST(DmContact, ForceElementQueriesTheMeshInItsOwnFrame) {
     const Vec3 centre_M = c.p_M + (c.button.radius - depth) * c.n_M;
     SphereQueryWorkspace ws;
     std::vector<ContactRegion> regions;
-    findSphereContacts(*c.femoral, centre_M, c.button.radius, -c.n_M, -1, ws, regions);
+    findSphereContacts(*c.femoral, centre_M, c.button.radius, -c.n_M, -1, ws, regions,
+                       RegionSummary::OverlapWeighted);
     ASSERT_EQ(regions.size(), 1u);
     const double Estar = effectiveModulus(193e9, 0.29, 550e6, 0.46);
 
@@ -95,6 +96,7 @@ TEST(DmContact, ForceElementQueriesTheMeshInItsOwnFrame) {
     p.c_H = 0;
     p.use_mesh_curvature = true;
     p.lateral_is_plus_z = true;
+    p.region_summary = RegionSummary::OverlapWeighted;
     auto* impl = new SphereMeshContactForce(matter, matter.Ground().getMobilizedBodyIndex(), X_GM, c.femoral,
                                             ball.getMobilizedBodyIndex(), p);
     SimTK::Force::Custom(forces, impl);
