@@ -65,6 +65,7 @@ ImplantGeometry buildImplantGeometry(const ModelDescription& model) {
         sphere_M = fit.sphere;
         axis_M = fit.cap_axis;
         g.button_cap_half_angle = fit.cap_half_angle;
+        g.button_cap_fitted = true;
     }
     g.button_sphere_P.centre = g.X_PM_button * sphere_M.centre;
     g.button_sphere_P.radius = sphere_M.radius;

@@ -17,7 +17,8 @@ struct ImplantGeometry {
     SimTK::Transform X_PM_button;                // button mesh frame in the patella frame, placement applied
     Sphere button_sphere_P;                      // the dome's sphere in the patella frame
     SimTK::Vec3 button_cap_axis_P{-1, 0, 0};     // unit, from the sphere centre toward the dome
-    double button_cap_half_angle = 0;            // rad
+    double button_cap_half_angle = 0;            // rad: the dome's rim (built-in), or its fitted vertices' (file)
+    bool button_cap_fitted = false;              // the sphere and rim were fitted to a mesh
     std::vector<SimTK::Vec3> sulcus_F;  // trochlear sulcus, proximal to distal, femur frame (may be empty)
 };
 

@@ -27,6 +27,10 @@ struct ElasticFoundationOptions {
     // How the rays are cast (see MeshOverlapOptions): the cached exact cast, or Embree rays (the reference).
     MeshOverlapMethod overlap_method = MeshOverlapMethod::CachedExact;
     int packet_width = 1;            // EmbreeRays only, see MeshOverlapOptions
+    // Hunt-Crossley damping c_H (s/m), applied by the Simbody force only: each triangle's pressure becomes
+    // P (1 + 1.5 c_H dd/dt), not below zero, dd/dt the rate of its depth. 0: purely elastic (results and energy
+    // here are always the elastic part).
+    double hunt_crossley_damping = 0;
     double cache_margin = 3e-4;      // m, CachedExact only: list rebuild margin (no effect on results)
     double far_margin = 2e-3;        // m, CachedExact only: far-block margin (no effect on results)
 };

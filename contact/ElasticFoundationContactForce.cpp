@@ -2,6 +2,7 @@
 // resultant spatial force per body.
 #include "contact/ElasticFoundationContactForce.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace trochlea {
@@ -61,8 +62,25 @@ void ElasticFoundationContactForce::calcForce(const SimTK::State& state,
     // Resultants about ground's origin -> spatial forces about each body's origin (moment shifted, in ground).
     const Vec3 oC = matter_.getMobilizedBody(casting_.body).getBodyOriginLocation(state);
     const Vec3 oT = matter_.getMobilizedBody(target_.body).getBodyOriginLocation(state);
-    bodyForces[casting_.body] += SimTK::SpatialVec(tot.moment - SimTK::cross(oC, tot.force), tot.force);
-    bodyForces[target_.body] -= SimTK::SpatialVec(tot.moment - SimTK::cross(oT, tot.force), tot.force);
+    Vec3 force = tot.force, moment = tot.moment;
+    if (options_.hunt_crossley_damping > 0) {
+        // Hunt-Crossley: each triangle's extra pressure P 1.5 c_H dd/dt, with dd/dt = (v_casting - v_target) . n at
+        // the triangle's centre (the normal points from the casting mesh toward the target).
+        const SimTK::SpatialVec& VC = matter_.getMobilizedBody(casting_.body).getBodyVelocity(state);
+        const SimTK::SpatialVec& VT = matter_.getMobilizedBody(target_.body).getBodyVelocity(state);
+        const double k = 1.5 * options_.hunt_crossley_damping;
+        for (const EfTriangleContact& t : result_G_.triangles) {
+            if (t.pressure <= 0) continue;
+            const Vec3 vC = VC[1] + SimTK::cross(VC[0], t.centre - oC);
+            const Vec3 vT = VT[1] + SimTK::cross(VT[0], t.centre - oT);
+            const double extra = std::max(-1.0, k * SimTK::dot(vC - vT, t.normal)) * t.pressure;
+            const Vec3 f = -extra * t.area * t.normal;
+            force += f;
+            moment += SimTK::cross(t.centre, f);
+        }
+    }
+    bodyForces[casting_.body] += SimTK::SpatialVec(moment - SimTK::cross(oC, force), force);
+    bodyForces[target_.body] -= SimTK::SpatialVec(moment - SimTK::cross(oT, force), force);
 }
 
 SimTK::Real ElasticFoundationContactForce::calcPotentialEnergy(const SimTK::State& state) const {

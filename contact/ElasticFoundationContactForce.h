@@ -43,7 +43,8 @@ public:
     // Sum of area * energy density over the casting triangles. The ray-cast field is conservative only up to the
     // mesh discretization (triangles enter and leave contact, rays follow the casting normals).
     SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
-    bool dependsOnlyOnPositions() const override { return true; }
+    // Without damping the force depends on positions only (Simbody may cache it).
+    bool dependsOnlyOnPositions() const override { return options_.hunt_crossley_damping == 0; }
 
     const BodyMesh& casting() const { return casting_; }
     const BodyMesh& target() const { return target_; }

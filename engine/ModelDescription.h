@@ -254,6 +254,9 @@ struct TfContactModel {
     double min_proximity = 0;           // m
     double max_proximity = 0.005;       // m
     bool nonlinear = false;             // P = -K ln(1 - d/h) instead of K d/h
+    // Hunt-Crossley damping c_H (s/m): P (1 + 1.5 c_H dd/dt). 20 s/m gives a coefficient of restitution of about
+    // 0.7 for 2 cm/s impacts (c_H ~ 3 (1 - e) / (2 v), Hunt & Crossley 1975; polyethylene e ~ 0.6-0.8).
+    double hunt_crossley_damping = 20;
 };
 
 struct SweepActivity {

@@ -230,6 +230,8 @@ TfContactModel parseTfContact(YamlMap tf) {
         throw InputError(tf.file(), tf.line(), tf.key(), msg);
     }
     if (auto law = tf.find("law")) c.nonlinear = law->choice({"linear", "nonlinear"}) == "nonlinear";
+    c.hunt_crossley_damping =
+        tf.number("hunt_crossley_damping_s_per_m", "s/m", NumberRange::nonNegative(), c.hunt_crossley_damping);
     tf.finish();
     return c;
 }

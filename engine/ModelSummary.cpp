@@ -187,7 +187,8 @@ void contactSurface(std::ostream& out, const char* role, const ContactSurfaceDes
 
 void contactPairs(std::ostream& out, const std::vector<ContactPairDescription>& pairs) {
     if (pairs.empty()) return;
-    out << "Contact pairs (elastic foundation, not yet used by the sweep): " << pairs.size() << "\n";
+    out << "Contact pairs in the OpenSim model (elastic foundation; the femur-tibia pair became tf_contact, the PF "
+           "pair is replaced by the sphere-to-mesh contact): " << pairs.size() << "\n";
     for (const auto& p : pairs) {
         out << "  " << p.name << ": " << (p.nonlinear ? "nonlinear" : "linear") << ", "
             << (p.lumped ? "lumped" : "not lumped") << ", proximity " << mmOf(p.min_proximity) << " to "
@@ -257,9 +258,25 @@ std::string summarizeModel(const ModelDescription& m) {
     muscles(out, m.muscles);
     wrapSurfaces(out, m.wrap_surfaces);
     contactPairs(out, m.contact_pairs);
+    if (m.tf_contact) {
+        const TfContactModel& tf = *m.tf_contact;
+        out << "TF contact: elastic foundation femoral component vs tibial insert, E " << mpaOf(tf.youngs_modulus_pa)
+            << ", Poisson ratio " << num(tf.poisson_ratio) << ", layers " << mmOf(tf.femoral_thickness) << " + "
+            << mmOf(tf.insert_thickness) << ", proximity " << mmOf(tf.min_proximity) << " to "
+            << mmOf(tf.max_proximity) << ", " << (tf.nonlinear ? "nonlinear" : "linear") << ", Hunt-Crossley c_H "
+            << num(tf.hunt_crossley_damping) << " s/m\n";
+    } else {
+        out << "TF contact: none (the tibia can only be prescribed)\n";
+    }
     const SweepActivity& s = m.sweep;
-    out << "Activity: quasi-static sweep, flexion " << num(toDeg(s.flexion_from)) << " to " << degOf(s.flexion_to)
-        << " in steps of " << degOf(s.flexion_step) << "\n";
+    const ActivitySettings& a = m.activity;
+    out << "Activity: " << a.type << ", flexion " << num(toDeg(s.flexion_from)) << " to " << degOf(s.flexion_to);
+    if (a.type == "sweep")
+        out << " in steps of " << degOf(s.flexion_step) << ", tibia " << (a.tibia_free ? "free" : "prescribed");
+    else
+        out << " at " << num(toDeg(a.speed)) << " deg/s, sampled every " << num(a.sample_interval) << " s, "
+            << a.integrator << " at accuracy " << num(a.accuracy);
+    out << "\n";
     importNotes(out, m.import_notes);
     return out.str();
 }

@@ -1,5 +1,7 @@
 #include "knee/KneeModel.h"
 
+#include <algorithm>
+
 #include "engine/Error.h"
 #include "knee/KneeCoordinates.h"
 #include "knee/ReferencePose.h"
@@ -51,6 +53,7 @@ ElasticFoundationOptions tfOptions(const TfContactModel& tf, Side side) {
     o.max_proximity = tf.max_proximity;
     o.linear = !tf.nonlinear;
     o.lateral_is_plus_z = side == Side::Right;
+    o.hunt_crossley_damping = tf.hunt_crossley_damping;
     return o;
 }
 
@@ -99,7 +102,11 @@ KneeModel::KneeModel(ModelDescription description)
     cp.p_PS = implants_.button_sphere_P.centre;
     cp.radius = implants_.button_sphere_P.radius;
     cp.cap_axis_P = implants_.button_cap_axis_P;
-    cp.cap_half_angle = implants_.button_cap_half_angle;
+    // A fitted button's rim is only as good as its outermost fitted vertices; on DM the contact passes it in deep
+    // flexion (edge loading), where a hard cut at the fitted rim loses the contact. So a fitted sphere takes
+    // contact over the hemisphere facing the femur; the recorder reports the contact's angle from the cap axis.
+    cp.cap_half_angle = implants_.button_cap_fitted ? std::max(implants_.button_cap_half_angle, SimTK::Pi / 2)
+                                                    : implants_.button_cap_half_angle;
     const Material& mf = desc_.femoral_component.material;
     const Material& mb = desc_.patellar_button.material;
     cp.Estar = effectiveModulus(mf.youngs_modulus_pa, mf.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio);

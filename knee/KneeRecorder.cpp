@@ -4,6 +4,7 @@
 #include "knee/BisectOffset.h"
 #include "knee/KneeCoordinates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -24,7 +25,8 @@ double patellarTendonForce(const KneeModel& knee) {
     return f;
 }
 
-KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic) : dynamic_(dynamic), tf_(knee.tfContact()) {
+KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic)
+    : dynamic_(dynamic), tf_(knee.tfContact()), rim_(knee.implants().button_cap_half_angle) {
     if (dynamic_) columns_.push_back("time_s");
     const std::vector<std::string> base = {"flexion_deg",
                 "tibia_adduction_deg",
@@ -47,6 +49,7 @@ KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic) : dynamic_(dynam
                 "pf_contact_y_mm",
                 "pf_contact_z_mm",
                 "pf_contact_max_depth_mm",
+                "pf_contact_rim_angle_deg",
                 "quadriceps_force_N",
                 "quadriceps_wrapping",
                 "patellar_tendon_force_N",
@@ -82,6 +85,9 @@ CsvTable KneeRecorder::makeTable(const std::string& activity) const {
     t.addComment("pf_contact_x/y/z: centre of the PF contact force in the femur frame; medial/lateral by the side of "
                  "the patellar XY plane each contact region lies on");
     t.addComment("pt_quad_ratio = patellar_tendon_force_N / quadriceps_force_N");
+    t.addComment("pf_contact_rim_angle_deg: largest angle of a contact point from the button's axis, seen from its "
+                 "sphere centre; the button's rim is at " + std::to_string(toDeg(rim_)) +
+                 " deg (beyond it: edge loading, modelled as the sphere continued)");
     if (tf_)
         t.addComment("tf_contact: elastic-foundation load (sum of pressure x area) on the tibial insert, medial and "
                      "lateral by the sign of z in the tibia frame; tf_*_cop_x/z: centres of pressure in the tibia "
@@ -117,9 +123,17 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
     double maxDepth = 0;
     for (const auto& r : pf.regions) maxDepth = std::max(maxDepth, r.depth);
     const bool any = !pf.regions.empty();
+    // Largest angle of a contact point from the button's cap axis, seen from the sphere centre.
+    double rim = any ? 0.0 : kNaN;
+    const Vec3 c_G = X_FP * knee.implants().button_sphere_P.centre;
+    const Vec3 axis_G = X_FP.R() * knee.implants().button_cap_axis_P;
+    for (const auto& r : pf.regions) {
+        const Vec3 d = r.point_G - c_G;
+        if (d.norm() > 0) rim = std::max(rim, std::acos(std::clamp(SimTK::dot(d, axis_G) / d.norm(), -1.0, 1.0)));
+    }
     row.insert(row.end(), {pf.total_N, pf.medial_N, pf.lateral_N, double(pf.regions.size()),
                            any ? toMm(pf.centre_of_force_G[0]) : kNaN, any ? toMm(pf.centre_of_force_G[1]) : kNaN,
-                           any ? toMm(pf.centre_of_force_G[2]) : kNaN, toMm(maxDepth)});
+                           any ? toMm(pf.centre_of_force_G[2]) : kNaN, toMm(maxDepth), any ? toDeg(rim) : kNaN});
 
     const double fq = knee.quadricepsForce();
     const double fpt = patellarTendonForce(knee);

@@ -27,6 +27,7 @@ private:
     std::vector<std::string> columns_;
     bool dynamic_ = false;
     bool tf_ = false;
+    double rim_ = 0;  // the button's rim angle (rad)
 };
 
 // Sum of the tensions of the bundles of the group `patellar_tendon` (N).

@@ -11,18 +11,49 @@
 
 namespace trochlea {
 
-double ExtensionProfile::duration() const { return 2 * std::abs(to - from) / speed; }
+double ExtensionProfile::halfDuration() const { return std::abs(to - from) / speed + ramp; }
+
+namespace {
+// Distance (rad) and speed (rad/s) after time t of one half: cosine ramps of length r at both ends of [0, T].
+void halfMotion(double t, double T, double v, double r, double& g, double& gdot) {
+    const double D = v * (T - r);
+    auto ramp = [&](double u, double& x, double& xdot) {
+        x = v * (0.5 * u - r / (2 * SimTK::Pi) * std::sin(SimTK::Pi * u / r));
+        xdot = v * 0.5 * (1 - std::cos(SimTK::Pi * u / r));
+    };
+    t = std::clamp(t, 0.0, T);
+    if (r <= 0) {
+        g = v * t;
+        gdot = v;
+    } else if (t <= r) {
+        ramp(t, g, gdot);
+    } else if (t <= T - r) {
+        g = v * (0.5 * r + (t - r));
+        gdot = v;
+    } else {
+        ramp(T - t, g, gdot);
+        g = D - g;
+    }
+}
+}  // namespace
 
 double ExtensionProfile::flexion(double t) const {
-    const double half = 0.5 * duration(), dir = to > from ? 1.0 : -1.0;
-    const double tt = std::clamp(t, 0.0, duration());
-    return tt <= half ? from + dir * speed * tt : to - dir * speed * (tt - half);
+    const double T = halfDuration(), dir = to > from ? 1.0 : -1.0;
+    double g, gdot;
+    if (t <= T) {
+        halfMotion(t, T, speed, ramp, g, gdot);
+        return from + dir * g;
+    }
+    halfMotion(t - T, T, speed, ramp, g, gdot);
+    return to - dir * g;
 }
 
 double ExtensionProfile::rate(double t) const {
-    const double half = 0.5 * duration(), dir = to > from ? 1.0 : -1.0;
-    if (t < 0 || t > duration()) return 0;
-    return t <= half ? dir * speed : -dir * speed;
+    const double T = halfDuration(), dir = to > from ? 1.0 : -1.0;
+    if (t < 0 || t > 2 * T) return 0;
+    double g, gdot;
+    halfMotion(t <= T ? t : t - T, T, speed, ramp, g, gdot);
+    return t <= T ? dir * gdot : -dir * gdot;
 }
 
 namespace {
@@ -90,11 +121,12 @@ ActivityResult SeatedExtension::run(KneeModel& knee) {
     const double g = d.gravity_F.norm();
     knee.setGravity(SimTK::Vec3(-g, 0, 0));
     char buf[300];
-    std::snprintf(buf, sizeof buf, "seated extension %.1f -> %.1f -> %.1f deg at %.1f deg/s; femur horizontal, "
+    std::snprintf(buf, sizeof buf, "seated extension %.1f -> %.1f -> %.1f deg at %.1f deg/s (cosine speed ramps of "
+                  "%.2f s at each end); femur horizontal, "
                   "gravity %.3f m/s^2 along -X of the femur; quadriceps tracking controller Kp %.0f N/rad, Kd %.0f "
                   "N s/rad on the static force; integrator %s, accuracy %.0e",
                   units::toDeg(profile_.from), units::toDeg(profile_.to), units::toDeg(profile_.from),
-                  units::toDeg(profile_.speed), g, kProportionalGain_N_per_rad, kDerivativeGain_Ns_per_rad,
+                  units::toDeg(profile_.speed), profile_.ramp, g, kProportionalGain_N_per_rad, kDerivativeGain_Ns_per_rad,
                   settings_.integrator.c_str(), settings_.accuracy);
     result.table.addComment(buf);
 
@@ -109,7 +141,7 @@ ActivityResult SeatedExtension::run(KneeModel& knee) {
     }
     const SimTK::State startState = knee.state();
     KneeEquilibriumSolver solver(knee, true);
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(profile_.to - profile_.from) / units::deg(5.0))));
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(profile_.to - profile_.from) / units::deg(kTableStepDeg))));
     std::vector<std::pair<double, double>> table;
     table.emplace_back(profile_.from, start.quadriceps_force_N);
     KneeEquilibriumReport prev = start;

@@ -13,10 +13,13 @@
 
 namespace trochlea {
 
-// The target flexion of the cycle from -> to -> from at constant speed (rad, rad/s, s): value and rate.
+// The target flexion of the cycle from -> to -> from (rad): each half at constant speed (rad/s) between smooth
+// cosine ramps of the speed lasting `ramp` (s) at its start and end, so the motion starts and turns without an
+// impulse. Each half lasts |to - from| / speed + ramp.
 struct ExtensionProfile {
-    double from = 0, to = 0, speed = 0;
-    double duration() const;
+    double from = 0, to = 0, speed = 0, ramp = 0.25;
+    double halfDuration() const;
+    double duration() const { return 2 * halfDuration(); }
     double flexion(double t) const;
     double rate(double t) const;
 };
@@ -27,8 +30,9 @@ public:
     std::string name() const override { return "seated-extension"; }
     ActivityResult run(KneeModel& knee) override;
 
-    static constexpr double kProportionalGain_N_per_rad = 3000;
-    static constexpr double kDerivativeGain_Ns_per_rad = 200;
+    static constexpr double kProportionalGain_N_per_rad = 1000;
+    static constexpr double kDerivativeGain_Ns_per_rad = 20;
+    static constexpr double kTableStepDeg = 1;  // grid of the static quadriceps force
 
 private:
     ExtensionProfile profile_;

@@ -31,11 +31,11 @@ bodies:
       adductor_tubercle: [-6, 14, -38]
       schoettle_point: [-3, 8, -39]
 
-# Tibia prescribed in this activity: flexion about femoral Z through the axis point (the transepicondylar axis).
+# Tibia prescribed in this activity: flexion about femoral Z through the axis point (the transepicondylar axis); the insert's dishes touch the condyles.
 tibia_path:
   axis:
     point_mm: [0, 0, 0]
-    tibia_origin_at_zero_mm: [0, -20.2, 0]   # insert in light contact with the distal condyles
+    tibia_origin_at_zero_mm: [0, -20.2, 0]
 
 # Reference pose: ligament reference strains are measured here; the patella pose is also the first guess.
 reference_pose:
@@ -153,6 +153,7 @@ tf_contact:
   insert_thickness_mm: 5
   max_proximity_mm: 5
   law: linear
+  hunt_crossley_damping_s_per_m: 20   # Hunt-Crossley; ~ restitution 0.7 at 2 cm/s (engine/ModelDescription.h)
 
 activity:
   type: sweep

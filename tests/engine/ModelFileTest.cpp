@@ -34,7 +34,7 @@ TEST(ModelFile, DefaultModelParsesToSi) {
     expectVec(m.landmarksOf(BodyId::Femur).at("schoettle_point"), -0.003, 0.008, -0.039);
     EXPECT_EQ(m.landmarksOf(BodyId::Femur).size(), 4u);
     EXPECT_EQ(m.tibia_path.kind, TibiaPath::Kind::Axis);
-    expectVec(m.tibia_path.p_FT_at_zero, 0, -0.024, 0);
+    expectVec(m.tibia_path.p_FT_at_zero, 0, -0.0202, 0);
     expectVec(m.patella_initial.p_FP, 0.048, 0.022, 0);
 
     ASSERT_TRUE(m.femoral_component.builtin);
@@ -60,7 +60,7 @@ TEST(ModelFile, DefaultModelParsesToSi) {
     EXPECT_TRUE(m.quadriceps.wrap);
     EXPECT_DOUBLE_EQ(m.quadriceps.wrap_radius, 0.034);
 
-    ASSERT_EQ(m.bundles.size(), 9u);
+    ASSERT_EQ(m.bundles.size(), 21u);  // 9 patellofemoral, 12 tibiofemoral
     const BundleDescription& pt = m.bundles[0];
     EXPECT_EQ(pt.name, "PT_medial");
     EXPECT_EQ(pt.group, "patellar_tendon");
@@ -118,7 +118,7 @@ TEST(ModelFile, QuadricepsDirectionIsNormalised) {
     expectVec(m.quadriceps.direction_F, 0, 0.6, 0.8);
 }
 
-const char* const kAxisBlock = "  axis:\n    point_mm: [0, 0, 0]\n    tibia_origin_at_zero_mm: [0, -24, 0]\n";
+const char* const kAxisBlock = "  axis:\n    point_mm: [0, 0, 0]\n    tibia_origin_at_zero_mm: [0, -20.2, 0]\n";
 
 TEST(ModelFile, TibiaPathTable) {
     const auto m = parseAsDefault(editedDefault(
@@ -250,7 +250,8 @@ TEST(ModelFileErrors, BadEnum) {
     EXPECT_EQ(parseError(editedDefault("side: right", "side: up")),
               "default.yaml:8: key 'side': expected one of right, left, got 'up'");
     EXPECT_EQ(parseError(editedDefault("type: sweep", "type: squat")),
-              "default.yaml:117: key 'activity.type': expected one of sweep, got 'squat'");
+              "default.yaml:159: key 'activity.type': expected one of sweep, passive-flexion, seated-extension, got "
+              "'squat'");
 }
 
 TEST(ModelFileErrors, UnsortedTable) {
@@ -264,7 +265,7 @@ TEST(ModelFileErrors, UnsortedTable) {
 TEST(ModelFileErrors, TableMustCoverTheSweep) {
     EXPECT_EQ(parseError(editedDefault(kAxisBlock,
                                        "  table:\n    rows: [[0, 0, 0, 0, -24, 0], [90, 0, 0, 0, -24, 0]]\n")),
-              "default.yaml:117: key 'activity.flexion_deg.to': flexion 120 deg lies outside the tibia_path table "
+              "default.yaml:159: key 'activity.flexion_deg.to': flexion 120 deg lies outside the tibia_path table "
               "(0 to 90 deg)");
 }
 
@@ -371,10 +372,10 @@ TEST(ModelFileErrors, QuadricepsAndActivityChecks) {
         "default.yaml:88: key 'quadriceps.direction': give only one of toward_femur_point_mm, direction, not "
         "both toward_femur_point_mm and direction");
     EXPECT_EQ(parseError(editedDefault("step: 1}", "step: 0}")),
-              "default.yaml:118: key 'activity.flexion_deg.step': expected a number > 0 in deg, got '0'");
+              "default.yaml:160: key 'activity.flexion_deg.step': expected a number > 0 in deg, got '0'");
     EXPECT_EQ(
         parseError(editedDefault("to: 120", "to: -10")),
-        "default.yaml:118: key 'activity.flexion_deg.to': expected a number greater than from (0) in deg, got "
+        "default.yaml:160: key 'activity.flexion_deg.to': expected a number greater than from (0) in deg, got "
         "'-10'");
 }
 

@@ -18,7 +18,7 @@ TEST(ModelSummary, DefaultModelInFileUnits) {
                    "tibia: free (6 DOF), mass 3.5 kg, centre of mass [0, -180, 0] mm, principal inertia "
                    "[45000, 3500, 45000] kg mm^2");
     expectContains(s, "      medial_edge [2, 0, -22] mm\n");
-    expectContains(s, "Tibia path: flexion about femoral Z through [0, 0, 0] mm; tibial origin at [0, -24, 0] mm");
+    expectContains(s, "Tibia path: flexion about femoral Z through [0, 0, 0] mm; tibial origin at [0, -20.2, 0] mm");
     expectContains(s, "patella flexion 0 deg, spin 0 deg, tilt 0 deg, at [48, 22, 0] mm");
     expectContains(s, "sulcus angle 140 deg");
     expectContains(s,
@@ -33,11 +33,12 @@ TEST(ModelSummary, DefaultModelInFileUnits) {
                    "[20, 250, 0] mm");
     expectContains(s, "radius 34 mm");
     expectContains(s,
-                   "Ligaments: 9 bundles\n  patellar_tendon (3 bundles)\n    PT_medial: Blankevoort, k 30000 "
+                   "Ligaments: 21 bundles\n  patellar_tendon (3 bundles)\n    PT_medial: Blankevoort, k 30000 "
                    "N/strain, transition strain 0.06, damping 0.003 N s, reference strain 0.01\n"
                    "      path: patella [5, -20, -8] -> tibia [32, -22, -4] mm\n");
     expectContains(s, "  MPFL (3 bundles)\n");
-    expectContains(s, "Activity: quasi-static sweep, flexion 0 to 120 deg in steps of 1 deg\n");
+    expectContains(s, "Activity: sweep, flexion 0 to 120 deg in steps of 1 deg, tibia prescribed\n");
+    expectContains(s, "TF contact: elastic foundation femoral component vs tibial insert, E 46.3 MPa");
 }
 
 TEST(ModelSummary, ShowsEditedPlacementAndSpringDamper) {

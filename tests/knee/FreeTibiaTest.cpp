@@ -97,6 +97,7 @@ TEST(FreeTibia, SeatedEquilibriumStartsAtRest) {
 TEST(FreeTibia, EnergyChangeEqualsQuadricepsWorkWithoutDamping) {
     ModelDescription d = test::defaultModel();
     d.pf_contact.hunt_crossley_damping = 0;
+    d.tf_contact->hunt_crossley_damping = 0;
     for (auto& b : d.bundles) b.damping = 0;
     KneeModel knee(d);
     const KneeEquilibriumReport rep = solveKneeEquilibriumAt(knee, units::deg(30), false);
@@ -122,16 +123,33 @@ TEST(FreeTibia, EnergyChangeEqualsQuadricepsWorkWithoutDamping) {
     EXPECT_NEAR(e1 - e0, work, 0.01 * ke1 + 1e-6) << "dE " << e1 - e0 << " J, work " << work << " J, KE " << ke1;
 }
 
-// The seated extension follows its target flexion 80 -> 10 -> 80 deg.
+// The target profile: its ends, its turning point and its rate (the derivative of its value).
+TEST(SeatedExtension, ProfileReachesItsEndsWithSmoothRates) {
+    const ExtensionProfile p{units::deg(80), units::deg(10), units::deg(20), 0.25};
+    EXPECT_NEAR(p.flexion(0), units::deg(80), 1e-15);
+    EXPECT_NEAR(p.flexion(p.halfDuration()), units::deg(10), 1e-12);
+    EXPECT_NEAR(p.flexion(p.duration()), units::deg(80), 1e-12);
+    EXPECT_EQ(p.rate(0), 0.0);
+    EXPECT_NEAR(p.rate(p.halfDuration()), 0.0, 1e-15);
+    EXPECT_NEAR(p.rate(1.0), -units::deg(20), 1e-15);  // cruising extension
+    for (double t = 0.01; t < p.duration(); t += 0.173) {
+        const double h = 1e-6, fd = (p.flexion(t + h) - p.flexion(t - h)) / (2 * h);
+        EXPECT_NEAR(p.rate(t), fd, 1e-8) << "t " << t;
+    }
+}
+
+// The seated extension follows its target flexion 80 -> 10 -> 80 deg. (The built-in knee's lateral condyle lifts
+// off near full extension under the quadriceps load, its lateral collateral being lax; the run goes on here.)
 TEST(SeatedExtension, TracksTheTargetFlexion) {
     ModelDescription d = test::defaultModel();
     d.activity.speed = units::deg(60);
+    d.activity.stop_on_lift_off = false;
     KneeModel knee(d);
     SeatedExtension act(d);
     const ActivityResult r = act.run(knee);
     ASSERT_TRUE(r.ok) << r.failure;
     const auto time = r.table.column("time_s"), flex = r.table.column("flexion_deg");
-    ExtensionProfile p{units::deg(80), units::deg(10), units::deg(60)};
+    ExtensionProfile p{units::deg(80), units::deg(10), units::deg(60), 0.25};
     ASSERT_NEAR(time.back(), p.duration(), 1e-9);
     double worst = 0;
     for (std::size_t i = 0; i < time.size(); ++i)
