@@ -138,23 +138,23 @@ TEST(SeatedExtension, ProfileReachesItsEndsWithSmoothRates) {
     }
 }
 
-// The seated extension follows its target flexion 80 -> 10 -> 80 deg. (The built-in knee's lateral condyle lifts
-// off near full extension under the quadriceps load, its lateral collateral being lax; the run goes on here.)
+// The seated extension follows its target flexion 80 -> 10 -> 80 deg over the whole cycle (a condyle lifting off
+// is not what this test is about, so it does not stop the run).
 TEST(SeatedExtension, TracksTheTargetFlexion) {
     ModelDescription d = test::defaultModel();
-    d.activity.speed = units::deg(60);
+    d.activity.speed = units::deg(20);  // the default speed
     d.activity.stop_on_lift_off = false;
     KneeModel knee(d);
     SeatedExtension act(d);
     const ActivityResult r = act.run(knee);
     ASSERT_TRUE(r.ok) << r.failure;
     const auto time = r.table.column("time_s"), flex = r.table.column("flexion_deg");
-    ExtensionProfile p{units::deg(80), units::deg(10), units::deg(60), 0.25};
-    ASSERT_NEAR(time.back(), p.duration(), 1e-9);
+    ExtensionProfile p{units::deg(80), units::deg(10), units::deg(20), 0.25};
+    ASSERT_GT(time.back(), p.duration() - d.activity.sample_interval - 1e-9);  // the whole cycle was sampled
     double worst = 0;
     for (std::size_t i = 0; i < time.size(); ++i)
         worst = std::max(worst, std::abs(flex[i] - units::toDeg(p.flexion(time[i]))));
-    EXPECT_LT(worst, 2.0) << "largest tracking error " << worst << " deg";
+    EXPECT_LT(worst, 1.5) << "largest tracking error " << worst << " deg";  // measured 1.0 deg
     EXPECT_LT(*std::min_element(flex.begin(), flex.end()), 12.0);
 }
 
