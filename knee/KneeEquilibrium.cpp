@@ -1,5 +1,6 @@
 #include "knee/KneeEquilibrium.h"
 
+#include "knee/DampedSettling.h"
 #include "knee/KneeCoordinates.h"
 
 #include <algorithm>
@@ -67,27 +68,7 @@ void KneeEquilibriumSolver::relax(const SimTK::Vec6& tibia_guess, const SimTK::V
     knee_.setTibiaDamping(5.0, 2000.0);
     const SimTK::Function::Constant hold(tibia_guess[0], 1);
     knee_.prescribeTibiaFlexion(&hold);
-    SimTK::State s = knee_.state();
-    s.setTime(0);
-    SimTK::RungeKuttaMersonIntegrator integ(knee_.system());
-    integ.setAccuracy(1e-4);
-    integ.setConstraintTolerance(1e-8);
-    integ.setInternalStepLimit(2000);
-    SimTK::TimeStepper ts(knee_.system(), integ);
-    ts.initialize(s);
-    for (double t = 0.02; t <= max_time_s + 1e-12; t += 0.02) {
-        try {
-            if (ts.stepTo(t) != SimTK::Integrator::ReachedReportTime && ts.getTime() < t - 1e-12) break;
-        } catch (const std::exception&) {
-            break;
-        }
-        if (integ.getNumStepsTaken() > 20000) break;
-        const SimTK::Vector& u = ts.getState().getU();
-        double umax = 0;
-        for (int i = 0; i < u.size(); ++i) umax = std::max(umax, std::abs(u[i]));
-        if (umax < 1e-4) break;  // rad/s and m/s: settled
-    }
-    knee_.setState(ts.getState());
+    integrateUntilSettled(knee_, max_time_s);
     knee_.prescribeTibiaFlexion(nullptr);
     knee_.setPatellaDamping(0, 0);
     knee_.setTibiaDamping(0, 0);

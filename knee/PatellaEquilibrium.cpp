@@ -1,5 +1,7 @@
 #include "knee/PatellaEquilibrium.h"
 
+#include "knee/DampedSettling.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -36,24 +38,7 @@ SimTK::Vec6 PatellaEquilibriumSolver::relax(const SimTK::Vec6& q, double max_tim
     knee_.setPatellaQ(q);
     knee_.setPatellaDamping(0.02, 200.0);
     knee_.lockTibia(true);
-    SimTK::State s = knee_.state();
-    s.setTime(0);
-    // Explicit, error-controlled Runge-Kutta-Merson with a bounded number of steps: deterministic, silent, and
-    // cheap enough for a fallback (CPodes stalled on DM's faceted contact, printing mxstep errors for seconds).
-    SimTK::RungeKuttaMersonIntegrator integ(knee_.system());
-    integ.setAccuracy(1e-4);
-    integ.setInternalStepLimit(2000);
-    SimTK::TimeStepper ts(knee_.system(), integ);
-    ts.initialize(s);
-    for (double t = 0.02; t <= max_time_s + 1e-12; t += 0.02) {
-        if (ts.stepTo(t) != SimTK::Integrator::ReachedReportTime && ts.getTime() < t - 1e-12) break;
-        if (integ.getNumStepsTaken() > 20000) break;
-        const SimTK::Vector& u = ts.getState().getU();
-        double umax = 0;
-        for (int i = 0; i < u.size(); ++i) umax = std::max(umax, std::abs(u[i]));
-        if (umax < 1e-4) break;  // rad/s and m/s: settled
-    }
-    knee_.setState(ts.getState());
+    integrateUntilSettled(knee_, max_time_s);
     knee_.lockTibia(false);
     knee_.setPatellaDamping(0, 0);
     const SimTK::Vec6 settled = knee_.patellaQ();

@@ -21,6 +21,12 @@ std::vector<double> sweepAngles(const SweepActivity& s) {
 }
 
 namespace {
+std::string timeLimitMessage(double flexion) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "time limit reached before flexion %.2f deg", units::toDeg(flexion));
+    return buf;
+}
+
 std::string describeFailure(const char* what, double flexion, const EquilibriumReport& rep, Side side) {
     const PatellaPose p = patellaPoseFromQ(rep.q, side);
     char buf[512];
@@ -53,9 +59,7 @@ ActivityResult QuasiStaticSweep::runFreeTibia(KneeModel& knee) {
     for (const double flexion : sweepAngles(sweep_)) {
         if (deadlinePassed()) {
             result.ok = false;
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "time limit reached before flexion %.2f deg", units::toDeg(flexion));
-            result.failure = buf;
+            result.failure = timeLimitMessage(flexion);
             break;
         }
         const SimTK::Vec6 onPath = tibiaPoseToQ(tibiaPoseAt(d.tibia_path, flexion), d.side);
@@ -108,9 +112,7 @@ ActivityResult QuasiStaticSweep::runPrescribedTibia(KneeModel& knee) {
     for (const double flexion : sweepAngles(sweep_)) {
         if (deadlinePassed()) {
             result.ok = false;
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "time limit reached before flexion %.2f deg", units::toDeg(flexion));
-            result.failure = buf;
+            result.failure = timeLimitMessage(flexion);
             break;
         }
         knee.setTibiaPose(tibiaPoseAt(knee.description().tibia_path, flexion));
