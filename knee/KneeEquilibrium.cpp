@@ -122,12 +122,45 @@ KneeEquilibriumReport KneeEquilibriumSolver::newton(const SimTK::Vec6& tibia_gue
     return rep;
 }
 
+SimTK::Vec6 unloadedTibiaGuess(KneeModel& knee, const SimTK::Vec6& tibia_q, double max_load_N) {
+    if (!knee.tfContact()) return tibia_q;
+    const Side side = knee.description().side;
+    const TibiaPose start = tibiaPoseFromQ(tibia_q, side);
+    const SimTK::Vec3 down_F = bushingTransform(tibia_q).R() * SimTK::Vec3(0, -1, 0);  // the tibia's -Y in F
+    auto at = [&](double d) {
+        TibiaPose p = start;
+        p.p_FT += d * down_F;
+        SimTK::Vec6 q = tibiaPoseToQ(p, side);
+        q[0] = tibia_q[0];
+        return q;
+    };
+    auto load = [&](double d) {
+        knee.setTibiaQ(at(d));
+        knee.system().realize(knee.state(), SimTK::Stage::Position);
+        return knee.tfContact()->evaluate(knee.state()).total.load_N;
+    };
+    if (load(0) <= max_load_N) return tibia_q;
+    double lo = 0, hi = 0.25e-3;
+    while (load(hi) > max_load_N) {
+        lo = hi;
+        hi *= 2;
+        if (hi > 8e-3) return at(8e-3);
+    }
+    while (hi - lo > 1e-5) {
+        const double mid = 0.5 * (lo + hi);
+        (load(mid) > max_load_N ? lo : hi) = mid;
+    }
+    const SimTK::Vec6 q = at(hi);
+    knee.setTibiaQ(q);
+    return q;
+}
+
 KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bool quadricepsUnknown) {
     const ModelDescription& d = knee.description();
     KneeEquilibriumSolver solver(knee, quadricepsUnknown);
     const double from = d.reference_flexion;
     const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(flexion - from) / SimTK::convertDegreesToRadians(5.0))));
-    SimTK::Vec6 tib = tibiaPoseToQ(tibiaPoseAt(d.tibia_path, from), d.side);
+    SimTK::Vec6 tib = unloadedTibiaGuess(knee, tibiaPoseToQ(tibiaPoseAt(d.tibia_path, from), d.side), 50.0);
     SimTK::Vec6 pat = patellaPoseToQ(d.patella_initial, d.side);
     double quad = d.quadriceps.force_N;
     KneeEquilibriumReport rep;

@@ -44,8 +44,14 @@ private:
 
 namespace trochlea {
 
+// A first guess for the tibia that does not start deep in the insert: when the tibiofemoral contact carries more
+// than max_load_N at tibia_q, the tibia is moved along its own long axis (away from the femur) by the smallest
+// distance (bisection to 0.01 mm, at most 8 mm) that brings the load to max_load_N or below. Models' default poses
+// (e.g. DM's) can overlap the meshes by millimetres, where Newton's first steps fail. Leaves the knee there.
+SimTK::Vec6 unloadedTibiaGuess(KneeModel& knee, const SimTK::Vec6& tibia_q, double max_load_N);
+
 // The equilibrium at `flexion` (rad) reached by continuation from the model's reference flexion in steps of at most
-// 5 deg, the tibia starting on its path and the patella at the model's initial pose; with quadricepsUnknown the
+// 5 deg, the tibia starting on its path (unloaded as above, to 50 N) and the patella at the model's initial pose; with quadricepsUnknown the
 // quadriceps force is solved for at every step (guess: the model's force). Leaves the knee at the solution.
 KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bool quadricepsUnknown);
 

@@ -73,6 +73,7 @@ ActivityResult QuasiStaticSweep::runFreeTibia(KneeModel& knee) {
             gp = pat[0];
         }
         gt[0] = onPath[0];
+        if (n == 0) gt = unloadedTibiaGuess(knee, gt, 50.0);
         KneeEquilibriumReport rep = solver.solve(gt, gp, quad_N);
         if (!rep.eq.converged && n >= 1) {
             SimTK::Vec6 t = tib[n - 1];

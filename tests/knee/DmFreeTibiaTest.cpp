@@ -1,0 +1,62 @@
+// The free tibia on the Grand Challenge DM knee (OpenSim import, read where it lies; skipped without ../shared):
+// the quasi-static sweep with the tibia's other five coordinates in equilibrium, and the seated extension end to
+// end, both from the model's default pose.
+#include "TestPaths.h"
+
+#include "engine/ModelLoader.h"
+#include "engine/Units.h"
+#include "knee/KneeModel.h"
+#include "knee/QuasiStaticSweep.h"
+#include "knee/SeatedExtension.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace trochlea;
+
+namespace {
+
+TEST(DmFreeTibia, SweepConvergesFrom0To90) {
+    const std::string dir = test::dmGeometryDir();
+    if (dir.empty()) GTEST_SKIP() << "shared DM folder (../shared/geometry/grand-challenge-dm) is absent";
+    ModelDescription d = loadAnyModel(dir + "/DM.osim");
+    ASSERT_TRUE(d.tf_contact.has_value());  // from the femur-tibia Smith2018ArticularContactForce
+    d.sweep.flexion_from = 0;
+    d.sweep.flexion_to = units::deg(90);
+    d.sweep.flexion_step = units::deg(10);
+    KneeModel knee(d);
+    QuasiStaticSweep sweep(d.sweep, true);
+    const ActivityResult r = sweep.run(knee);
+    ASSERT_TRUE(r.ok) << r.failure;
+    ASSERT_EQ(r.table.rows().size(), 10u);
+    const auto res = r.table.column("eq_residual_force_N"), med = r.table.column("tf_contact_medial_N"),
+               lat = r.table.column("tf_contact_lateral_N"), pf = r.table.column("pf_contact_total_N");
+    for (std::size_t i = 0; i < res.size(); ++i) {
+        EXPECT_LE(res[i], 1e-6) << "row " << i;
+        EXPECT_GT(med[i] + lat[i], 1.0) << "row " << i;  // the tibia rests on the femur
+        EXPECT_GT(pf[i], 0.0) << "row " << i;            // the patella on the femoral component
+    }
+}
+
+TEST(DmFreeTibia, SeatedExtensionRunsEndToEnd) {
+    const std::string dir = test::dmGeometryDir();
+    if (dir.empty()) GTEST_SKIP() << "shared DM folder (../shared/geometry/grand-challenge-dm) is absent";
+    ModelDescription d = loadAnyModel(dir + "/DM.osim");
+    KneeModel knee(d);
+    SeatedExtension act(d);
+    const ActivityResult r = act.run(knee);
+    ASSERT_TRUE(r.ok) << r.failure;
+    const auto time = r.table.column("time_s"), flex = r.table.column("flexion_deg");
+    const ExtensionProfile p{units::deg(80), units::deg(10), d.activity.speed, 0.25};
+    ASSERT_GT(time.back(), p.duration() - d.activity.sample_interval - 1e-9);
+    double worst = 0;
+    for (std::size_t i = 0; i < time.size(); ++i)
+        worst = std::max(worst, std::abs(flex[i] - units::toDeg(p.flexion(time[i]))));
+    EXPECT_LT(worst, 1.5) << "largest tracking error " << worst << " deg";  // measured 0.58 deg
+    const auto pf = r.table.column("pf_contact_total_N");
+    EXPECT_GT(*std::min_element(pf.begin(), pf.end()), 0.0);  // never lost
+}
+
+}  // namespace
