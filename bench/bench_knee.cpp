@@ -1,12 +1,15 @@
 // Knee benchmarks on the built-in knee: one PF contact evaluation, one residual (Simbody realize + all forces),
-// one equilibrium solve (a 1-degree continuation step and a cold start), and the whole 0-120 degree sweep.
+// one equilibrium solve (a 1-degree continuation step and a cold start), and the whole 0-120 degree sweep; with the
+// free tibia: one 12-unknown equilibrium solve (a 1-degree continuation step) and the whole seated extension.
 #include "contact/SphereMeshQuery.h"
 #include "engine/ModelFile.h"
 #include "engine/Units.h"
 #include "knee/KneeCoordinates.h"
+#include "knee/KneeEquilibrium.h"
 #include "knee/KneeModel.h"
 #include "knee/PatellaEquilibrium.h"
 #include "knee/QuasiStaticSweep.h"
+#include "knee/SeatedExtension.h"
 
 #include <benchmark/benchmark.h>
 
@@ -126,6 +129,43 @@ void BM_Sweep0To120By1(benchmark::State& st) {
     }
 }
 BENCHMARK(BM_Sweep0To120By1)->Unit(benchmark::kMillisecond);
+
+// The 12-unknown solve (tibia's five, patella's six, quadriceps force) at 45 deg of seated flexion, from the solution
+// at 46 deg: one continuation step of the seated extension's static table.
+void BM_FullEquilibrium12ContinuationStep45(benchmark::State& st) {
+    ModelDescription d = defaultModel();
+    d.gravity_F = SimTK::Vec3(-9.81, 0, 0);
+    KneeModel knee(d);
+    const KneeEquilibriumReport prev = solveKneeEquilibriumAt(knee, units::deg(46), true);
+    if (!prev.eq.converged) {
+        st.SkipWithError("the 46 deg start did not converge");
+        return;
+    }
+    KneeEquilibriumSolver solver(knee, true);
+    SimTK::Vec6 t = prev.tibia_q;
+    t[0] = units::deg(45) * knee.tibiaFlexionSign();
+    KneeEquilibriumReport rep;
+    for (auto _ : st) {
+        rep = solver.solve(t, prev.eq.q, prev.quadriceps_force_N);
+        if (!rep.eq.converged) st.SkipWithError("did not converge");
+    }
+    st.counters["iterations"] = rep.eq.iterations;
+    st.counters["evaluations"] = rep.eq.evaluations;
+}
+BENCHMARK(BM_FullEquilibrium12ContinuationStep45)->Unit(benchmark::kMillisecond);
+
+// The whole seated extension 80 -> 10 -> 80 deg at 20 deg/s: the starting equilibrium, the static force table and
+// the integration (7.5 s of motion).
+void BM_SeatedExtensionCycle(benchmark::State& st) {
+    const ModelDescription d = defaultModel();
+    for (auto _ : st) {
+        KneeModel knee(d);
+        SeatedExtension act(d);
+        const ActivityResult r = act.run(knee);
+        if (!r.ok) st.SkipWithError(r.failure.c_str());
+    }
+}
+BENCHMARK(BM_SeatedExtensionCycle)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 
 }  // namespace
 

@@ -25,8 +25,8 @@ double patellarTendonForce(const KneeModel& knee) {
     return f;
 }
 
-KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic)
-    : dynamic_(dynamic), tf_(knee.tfContact()), rim_(knee.implants().button_cap_half_angle) {
+KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, bool tfContact)
+    : dynamic_(dynamic), tf_(tfContact && knee.tfContact()), rim_(knee.implants().button_cap_half_angle) {
     if (dynamic_) columns_.push_back("time_s");
     const std::vector<std::string> base = {"flexion_deg",
                 "tibia_adduction_deg",

@@ -14,8 +14,9 @@ namespace trochlea {
 
 class KneeRecorder {
 public:
-    // dynamic: rows start with time_s (the quasi-static sweep has none). TF contact columns when the knee has it.
-    explicit KneeRecorder(const KneeModel& knee, bool dynamic = false);
+    // dynamic: rows start with time_s (the quasi-static sweep has none). TF contact columns when the knee has it and
+    // tfContact is set (a prescribed tibia's TF contact is an artefact of its path, so it is not recorded).
+    explicit KneeRecorder(const KneeModel& knee, bool dynamic = false, bool tfContact = true);
     CsvTable makeTable(const std::string& activity) const;  // columns and header comments
     // One row at the knee's current working state (realizes it to Dynamics).
     std::vector<double> sample(KneeModel& knee, const EquilibriumReport& eq) const;

@@ -96,18 +96,17 @@ ActivityResult QuasiStaticSweep::runFreeTibia(KneeModel& knee) {
 }
 
 ActivityResult QuasiStaticSweep::runPrescribedTibia(KneeModel& knee) {
-    const KneeRecorder recorder(knee);
+    const KneeRecorder recorder(knee, false, false);
     ActivityResult result;
     result.table = recorder.makeTable(name());
     PatellaEquilibriumSolver solver(knee);
     const Side side = knee.description().side;
-    // The tibia is prescribed, so the tibiofemoral contact cannot move the patella: it is left out of the solves
-    // and evaluated only for the record.
+    // The tibia is prescribed, so the tibiofemoral contact cannot move the patella: it is off for the whole run.
     struct TfOff {
         KneeModel& k;
         explicit TfOff(KneeModel& kk) : k(kk) { k.enableTfContact(false); }
         ~TfOff() { k.enableTfContact(true); }
-    };
+    } const off(knee);
 
     std::vector<SimTK::Vec6> solutions;
     for (const double flexion : sweepAngles(sweep_)) {
@@ -120,12 +119,8 @@ ActivityResult QuasiStaticSweep::runPrescribedTibia(KneeModel& knee) {
         SimTK::Vec6 guess = knee.patellaQ();
         if (solutions.size() >= 2) guess = 2 * solutions.back() - solutions[solutions.size() - 2];
         else if (solutions.size() == 1) guess = solutions.back();
-        EquilibriumReport rep;
-        {
-            const TfOff off(knee);
-            rep = solver.solve(guess);
-            if (!rep.converged && !solutions.empty()) rep = solver.solve(solutions.back());
-        }
+        EquilibriumReport rep = solver.solve(guess);
+        if (!rep.converged && !solutions.empty()) rep = solver.solve(solutions.back());
         result.table.addRow(recorder.sample(knee, rep));
         if (!rep.converged) {
             result.ok = false;
