@@ -22,7 +22,7 @@ namespace {
 void printResults(const Study& study, const StudyRunReport& report, const std::vector<OutputSummary>& rows) {
     const std::size_t n_out = study.outputs.size();
     std::printf("%-52s %9s %8s %9s %9s\n", "case", "peak PF", "at", "change", "RMSE");
-    std::printf("%-52s %9s %8s %9s %9s\n", "", "N", "deg", "%", "N");
+    std::printf("%-52s %9s %8s %9s %9s\n", "", "N", study.axis_column == "time_s" ? "s" : "deg", "%", "N");
     for (std::size_t i = 0; i < study.cases.size(); ++i) {
         const OutputSummary* s = nullptr;
         for (std::size_t o = 0; o < n_out; ++o)

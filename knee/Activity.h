@@ -24,6 +24,10 @@ public:
     virtual ~Activity() = default;
     virtual std::string name() const = 0;
     virtual ActivityResult run(KneeModel& knee) = 0;
+    // The column the samples are ordered by (flexion_deg for the sweep, time_s for dynamic activities) and its
+    // values in a complete run, in file units: what a study resamples its cases on.
+    virtual std::string axisColumn() const { return "flexion_deg"; }
+    virtual std::vector<double> axisValues() const = 0;
 
     using Clock = std::chrono::steady_clock;
     // A time limit: once `deadline` has passed, run() stops before its next step and returns a failed result

@@ -53,6 +53,13 @@ bool finiteState(const SimTK::State& s) {
 
 }  // namespace
 
+std::vector<double> sampleTimes(const DynamicRunSettings& s) {
+    const int samples = static_cast<int>(std::floor(s.duration_s / s.sample_interval_s + 1e-9));
+    std::vector<double> t;
+    for (int k = 0; k <= samples; ++k) t.push_back(k * s.sample_interval_s);
+    return t;
+}
+
 void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const DynamicRunSettings& settings,
                         const EquilibriumReport& startReport, ActivityResult& result) {
     SimTK::State start = knee.state();

@@ -34,6 +34,9 @@ struct DynamicRunSettings {
     std::function<bool()> time_limit_passed;  // checked between samples (a study case's time limit); may be empty
 };
 
+// The sample times of a run (s): 0, interval, ... up to duration.
+std::vector<double> sampleTimes(const DynamicRunSettings& settings);
+
 // Integrates from the knee's working state (time reset to 0) to duration_s, appending one row per sample to
 // result.table (which must come from recorder.makeTable; row 0 carries startReport's eq_* values). Stops with result.ok = false and a one-line reason
 // naming the time, flexion and what happened on an integrator failure, a non-finite output, a dislocating

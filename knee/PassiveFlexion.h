@@ -13,6 +13,8 @@ public:
     explicit PassiveFlexion(const ModelDescription& model);
     std::string name() const override { return "passive-flexion"; }
     ActivityResult run(KneeModel& knee) override;
+    std::string axisColumn() const override { return "time_s"; }
+    std::vector<double> axisValues() const override { return sampleTimes(settings_); }
 
 private:
     double from_, to_, speed_;

@@ -41,6 +41,12 @@ std::string describeFailure(const char* what, double flexion, const EquilibriumR
 }
 }  // namespace
 
+std::vector<double> QuasiStaticSweep::axisValues() const {
+    std::vector<double> deg;
+    for (const double a : sweepAngles(sweep_)) deg.push_back(std::round(units::toDeg(a) * 1e9) / 1e9);  // as recorded
+    return deg;
+}
+
 ActivityResult QuasiStaticSweep::run(KneeModel& knee) {
     return tibiaFree_ ? runFreeTibia(knee) : runPrescribedTibia(knee);
 }

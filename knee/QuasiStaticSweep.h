@@ -14,6 +14,7 @@ class QuasiStaticSweep : public Activity {
 public:
     explicit QuasiStaticSweep(const SweepActivity& sweep, bool tibiaFree = false) : sweep_(sweep), tibiaFree_(tibiaFree) {}
     std::string name() const override { return "sweep"; }
+    std::vector<double> axisValues() const override;
     ActivityResult run(KneeModel& knee) override;
 
 private:

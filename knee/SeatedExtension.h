@@ -29,6 +29,8 @@ public:
     explicit SeatedExtension(const ModelDescription& model);
     std::string name() const override { return "seated-extension"; }
     ActivityResult run(KneeModel& knee) override;
+    std::string axisColumn() const override { return "time_s"; }
+    std::vector<double> axisValues() const override { return sampleTimes(settings_); }
 
     static constexpr double kProportionalGain_N_per_rad = 1000;
     static constexpr double kDerivativeGain_Ns_per_rad = 20;

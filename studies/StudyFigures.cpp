@@ -97,9 +97,9 @@ std::vector<std::string> writeStudyFigures(const Study& study, const std::vector
         const CsvTable curves = readCsvTable((fs::path(out_dir) / ("curves_" + output + ".csv")).string());
         LinePlot lines;
         lines.title = study.name + ": " + outputAxisLabel(output);
-        lines.x_label = "knee flexion (deg)";
+        lines.x_label = study.axis_column == "time_s" ? "time (s)" : "knee flexion (deg)";
         lines.y_label = outputAxisLabel(output);
-        const std::vector<double> flexion = curves.column("flexion_deg");
+        const std::vector<double> flexion = curves.column(study.axis_column);
         for (std::size_t i = 0; i < study.cases.size(); ++i)
             lines.series.push_back({study.cases[i].name, flexion, curves.column(study.cases[i].name), i == 0});
         written.push_back((dir / ("curves_" + output + ".svg")).string());
@@ -133,7 +133,7 @@ std::vector<std::string> writeStudyFigures(const Study& study, const std::vector
         for (const auto& [factor, members] : factorGroups(study)) {
             LinePlot plot;
             plot.title = study.name + ": " + factor;
-            plot.x_label = "knee flexion (deg)";
+            plot.x_label = study.axis_column == "time_s" ? "time (s)" : "knee flexion (deg)";
             plot.y_label = outputAxisLabel(output);
             plot.series.push_back({study.cases.front().name, flexion, curves.column(study.cases.front().name), true});
             for (const std::size_t i : members)

@@ -314,13 +314,19 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
     {
         YamlMap a(av);
         study.activity = a.choice("type", activityNames());
+        const bool sweep = study.activity == "sweep";
         YamlMap f = a.map("flexion_deg");
         const double from = f.number("from", "deg", NumberRange::inRange(-90, 180));
         const double to = f.number("to", "deg", NumberRange::inRange(-90, 180));
-        [[maybe_unused]] const double step = f.number("step", "deg", NumberRange::positive());
-        if (!(to > from)) f.fail("expected 'to' > 'from', got from " + shortestNumberText(from) + ", to " +
-                                 shortestNumberText(to));
+        if (sweep || f.has("step")) [[maybe_unused]] const double step = f.number("step", "deg", NumberRange::positive());
+        if (sweep && !(to > from))
+            f.fail("expected 'to' > 'from', got from " + shortestNumberText(from) + ", to " + shortestNumberText(to));
+        if (!sweep && to == from) f.fail("expected 'to' other than 'from' (" + shortestNumberText(from) + ")");
         f.finish();
+        // The activity's other settings are the model file's (docs/model-file.md); the model reader checks them.
+        for (const char* key : {"tibia", "speed_deg_per_s", "sample_interval_s", "stop_on_lift_off", "integrator",
+                                "accuracy"})
+            a.find(key);
         a.finish();
                 base["activity"] = YAML::Clone(av.node());
     }
@@ -386,6 +392,11 @@ Study parseStudy(const std::string& text, const std::string& file, const std::st
         study.cases.push_back(std::move(sc));
     }
     study.sweep = study.cases.front().model.sweep;  // as the model reader converted it
+    {
+        const auto act = makeActivity(study.activity, study.cases.front().model);
+        study.axis_column = act->axisColumn();
+        study.axis = act->axisValues();
+    }
     if (!output_values.empty()) {  // the recorder's columns of the nominal knee
         KneeModel knee(study.cases.front().model);
         const std::vector<std::string> columns = KneeRecorder(knee).makeTable(study.activity).columns();

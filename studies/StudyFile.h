@@ -38,6 +38,8 @@ struct Study {
     std::string base_model;  // the base model file's path
     std::string activity;    // an activity name (knee/Activity.h)
     SweepActivity sweep;     // its flexion range (rad)
+    std::string axis_column = "flexion_deg";  // what the cases' samples are ordered by: flexion_deg or time_s
+    std::vector<double> axis;                 // its values in a complete case table (file units)
     std::vector<std::string> outputs;  // recorder columns summarised (studies/StudySummary.h)
     std::vector<StudyCase> cases;      // cases[0] is the nominal
     double case_time_limit_s = 0;      // a case running longer fails (s); 0: no limit

@@ -94,7 +94,7 @@ bool caseCsvComplete(const std::string& path, const Study& study, const StudyCas
             have.push_back(line.substr(line.size() > 1 && line[1] == ' ' ? 2 : 1));
         for (const auto& w : want)
             if (std::find(have.begin(), have.end(), w) == have.end()) return false;
-        return t.rows().size() == sweepAngles(study.sweep).size();
+        return t.rows().size() == study.axis.size();
     } catch (const std::exception&) {
         return false;
     }

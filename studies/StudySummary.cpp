@@ -19,11 +19,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-std::vector<double> studyFlexionGridDeg(const Study& study) {
-    std::vector<double> grid;
-    for (const double a : sweepAngles(study.sweep)) grid.push_back(units::toDeg(a));
-    return grid;
-}
+std::vector<double> studyFlexionGridDeg(const Study& study) { return study.axis; }
 
 std::vector<OutputSummary> summarizeStudy(const Study& study, const std::string& out_dir) {
     const std::vector<double> grid = studyFlexionGridDeg(study);
@@ -42,7 +38,7 @@ std::vector<OutputSummary> summarizeStudy(const Study& study, const std::string&
                 peaks[o].push_back(Peak{kNaN, kNaN});
                 continue;
             }
-            const Curve curve = curveFromTable(*table, "flexion_deg", study.outputs[o], path);
+            const Curve curve = curveFromTable(*table, study.axis_column, study.outputs[o], path);
             curves[o].push_back(resample(curve, grid));
             peaks[o].push_back(peakOf(curve));
         }
@@ -70,16 +66,16 @@ std::vector<OutputSummary> summarizeStudy(const Study& study, const std::string&
                         csvNumber(s.mad_vs_nominal)});
     writeTextCsv((fs::path(out_dir) / "summary.csv").string(),
                  {"study: " + study.name + " (" + study.file + "), activity " + study.activity,
-                  "peak: the sample of largest magnitude (sign kept) and its flexion_deg; values in the output's "
+                  "peak: the sample of largest magnitude (sign kept) and its " + study.axis_column + "; values in the output's "
                   "unit (its column suffix: N, mm, deg; boi dimensionless)",
                   "peak_change_pct = 100 (peak - nominal peak) / |nominal peak|; rmse and mad (mean absolute "
-                  "difference) vs the nominal curve on the common flexion grid"},
-                 {"case", "output", "status", "peak", "peak_flexion_deg", "peak_change_pct", "rmse_vs_nominal",
+                  "difference) vs the nominal curve on the common " + study.axis_column + " grid"},
+                 {"case", "output", "status", "peak", "peak_" + study.axis_column, "peak_change_pct", "rmse_vs_nominal",
                   "mad_vs_nominal"},
                  text);
 
     for (std::size_t o = 0; o < study.outputs.size(); ++o) {
-        std::vector<std::string> columns{"flexion_deg"};
+        std::vector<std::string> columns{study.axis_column};
         for (const StudyCase& c : study.cases) columns.push_back(c.name);
         CsvTable t(columns);
         t.addComment("study: " + study.name + " (" + study.file + "): " + study.outputs[o] +

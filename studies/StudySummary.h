@@ -22,7 +22,8 @@ struct OutputSummary {
     double mad_vs_nominal = 0;
 };
 
-// The common flexion grid (deg): the study's sweep angles.
+// The common grid the cases are resampled on: the study's sweep angles (deg), or the sample times (s) of a dynamic
+// activity (Study::axis_column says which).
 std::vector<double> studyFlexionGridDeg(const Study& study);
 
 // Reads the case tables, writes summary.csv and the curves files into `out_dir`, returns the summary rows

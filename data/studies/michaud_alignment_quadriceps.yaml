@@ -4,9 +4,10 @@
 # Michaud et al. drove a seated extension 80 -> 10 -> 80 deg with a quadriceps actuator and reported the bisect
 # offset index, patellar tilt and PF contact (total, medial, lateral) for: femoral varus/valgus 3 deg, tibial
 # varus/valgus 3 deg, femoral internal/external rotation 4 deg, and three quadriceps directions (QTAx 0 deg, the
-# reference; QTAx 43 deg, malaligned; toward the ASIS). The seated-extension activity does not exist yet, so this
-# study runs the quasi-static passive flexion sweep over the same range, 10-80 deg, with the model file's constant
-# quadriceps force (activity type `sweep`; switch to the seated extension when it lands). Compare trends and signs.
+# reference; QTAx 43 deg, malaligned; toward the ASIS). This study runs the same protocol, trochlea's
+# `seated-extension` activity (femur horizontal, tibia free under gravity, quadriceps force tracking flexion
+# 80 -> 10 -> 80 deg at 20 deg/s), on the built-in knee. Curves are against time (s) over the cycle; compare trends
+# and signs, not magnitudes.
 #
 # Quadriceps directions (the model's `quadriceps.toward_femur_point_mm`, a femur-frame point the tendon runs toward;
 # no new model parameter is needed). The built-in knee's line, from the patellar insertion at the reference pose
@@ -21,18 +22,19 @@
 # Cases: the nominal; femoral varus/valgus +-3 deg (+ valgus); tibial varus/valgus +-3 deg; femoral
 # internal/external rotation +-4 deg (+ external); the QTAx 43 and ASIS quadriceps directions: 9 cases.
 #
-# Known limitation: the built-in knee prescribes the tibia's path and its insert carries no PF contact, so the
-# tibial varus/valgus cases equal the nominal until the free-tibia model moves the tibia (and the patellar
-# tendon's insertion) with the insert's alignment.
+# The tibia is free (12 DOF with the patella), so the tibial varus/valgus of the insert moves the tibia and the
+# patellar tendon's insertion through the tibiofemoral contact.
 name: Michaud component malalignment and quadriceps direction
 description: >-
-  Michaud et al. used a seated extension 80-10-80 deg; that activity does not exist yet, so this runs the
-  quasi-static passive flexion sweep 10-80 deg with the model's constant quadriceps force.
+  Michaud et al.'s seated extension 80-10-80 deg at 20 deg/s, quadriceps force tracking the flexion, on the
+  built-in knee with the tibia free.
 base_model: ../models/default.yaml
 
 activity:
-  type: sweep
-  flexion_deg: {from: 10, to: 80, step: 1}
+  type: seated-extension
+  flexion_deg: {from: 80, to: 10}
+  speed_deg_per_s: 20
+  stop_on_lift_off: false   # malaligned components unload a condyle (read tf_contact_medial/lateral_N)
 
 variations:
   - ofat: {path: femoral_component.varus_valgus_deg, delta: 3}
@@ -45,5 +47,5 @@ variations:
       name: quadriceps_ASIS
       set: {quadriceps.toward_femur_point_mm: [60, 450, 90]}
 
-outputs: [boi, patella_tilt_deg, patella_shift_mm, patella_spin_deg, pf_contact_total_N, pf_contact_medial_N,
+outputs: [tf_contact_medial_N, tf_contact_lateral_N, boi, patella_tilt_deg, patella_shift_mm, patella_spin_deg, pf_contact_total_N, pf_contact_medial_N,
           pf_contact_lateral_N, patellar_tendon_force_N, MPFL_central_force_N, LPFL_central_force_N]

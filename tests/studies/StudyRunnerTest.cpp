@@ -172,3 +172,34 @@ TEST(StudyRunner, InterruptedStudyResumesToTheSameFiles) {
 
 }  // namespace
 }  // namespace trochlea
+
+namespace trochlea {
+namespace {
+
+// A study of a dynamic activity (passive flexion 0 -> 10 deg at 20 deg/s, quadriceps 40 +- 10 N): its cases are
+// resampled on the sample times, all complete, byte-identical at 1 and 2 threads, and a larger quadriceps force
+// presses the patella harder at every sample after the start.
+TEST(StudyRunner, DynamicActivityStudyOnTheSampleTimes) {
+    const Study s = parseStudy("name: dynamic\nbase_model: default.yaml\n"
+                               "activity: {type: passive-flexion, flexion_deg: {from: 0, to: 10}, speed_deg_per_s: 20, "
+                               "sample_interval_s: 0.05}\n"
+                               "variations:\n  - ofat: {path: quadriceps.force_N, delta: 10}\n",
+                               "dynamic.yaml", test::dataDir() + "/models");
+    ASSERT_EQ(s.axis_column, "time_s");
+    ASSERT_EQ(s.axis.size(), 11u);  // 0.5 s every 0.05 s
+    const std::string a = test::scratchDir("runner_dyn_j1"), b = test::scratchDir("runner_dyn_j2");
+    const StudyRunReport r1 = run(s, a, 1);
+    ASSERT_EQ(r1.completed, 3);
+    const StudyRunReport r2 = run(s, b, 2);
+    ASSERT_EQ(r2.completed, 3);
+    for (const auto& e : fs::recursive_directory_iterator(a))
+        if (e.is_regular_file()) EXPECT_EQ(slurp(e.path()), slurp(fs::path(b) / fs::relative(e.path(), a)));
+    const CsvTable curves = readCsvTable(a + "/curves_pf_contact_total_N.csv");
+    const auto t = curves.column("time_s");
+    ASSERT_EQ(t.size(), 11u);
+    const auto lo = curves.column(s.cases[1].name), hi = curves.column(s.cases[2].name);
+    for (std::size_t i = 1; i < t.size(); ++i) EXPECT_GT(hi[i], lo[i]) << "t " << t[i];
+}
+
+}  // namespace
+}  // namespace trochlea
