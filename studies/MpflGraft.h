@@ -1,0 +1,39 @@
+// An MPFL graft as a model bundle: a straight tension-only spring-damper (or a Blankevoort bundle) from a femoral
+// fixation point to a patellar attachment, fixed at a chosen flexion angle with a chosen pretension; its rest
+// (slack) length follows from its length at that angle in a tracked pose. SI: m, rad, N, N/m, N s/m.
+#pragma once
+
+#include "engine/ModelDescription.h"
+#include "studies/MpflIsometry.h"
+
+#include <string>
+
+namespace trochlea {
+
+struct GraftSpec {
+    std::string name = "MPFL_graft";
+    BundleDescription::Law law = BundleDescription::Law::SpringDamper;
+    SimTK::Vec3 p_F_femur{0};     // femoral fixation point, femur frame
+    SimTK::Vec3 p_P_patella{0};   // patellar attachment, patella frame
+    double fixation_flexion = SimTK::convertDegreesToRadians(30.0);
+    double pretension_N = 10;
+    // SpringDamper: N/m and N s/m; Blankevoort: N per unit strain and N s. Default: 20 N/mm, the project's choice
+    // (the order of the native MPFL's stiffness); damping only matters in dynamic runs.
+    double stiffness = 20000;
+    double damping = 5;
+};
+
+// Rest length (m) at which the graft carries `pretension_N` at `length_at_fixation` (m). SpringDamper:
+// l0 = l - T/k. Blankevoort: the strain where the spring force is T (toe: eps = sqrt(2 eps_t T / k); linear:
+// eps = T/k + eps_t/2), l0 = l / (1 + eps). Throws InputError for k <= 0, T < 0 or a non-positive result.
+double graftRestLength(const GraftSpec& graft, double length_at_fixation);
+
+// The graft as a bundle of group "MPFL_graft" (straight path femur -> patella) with its rest length.
+BundleDescription graftBundle(const GraftSpec& graft, double rest_length_m);
+
+// Appends the graft to `model`, its rest length from the length at the fixation angle in `track`
+// (trackedLengthAt).
+// Returns the rest length (m).
+double addGraft(ModelDescription& model, const GraftSpec& graft, const PatellaTrack& track);
+
+}  // namespace trochlea
