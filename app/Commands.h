@@ -13,6 +13,7 @@ int geometryCommand(const std::vector<std::string>& args);
 int studyCommand(const std::vector<std::string>& args);
 int compareCommand(const std::vector<std::string>& args);
 int plotCommand(const std::vector<std::string>& args);
+int mpflCommand(const std::vector<std::string>& args);
 
 // The built-in knee's model file (data/models/default.yaml in the source tree).
 std::string defaultModelPath();

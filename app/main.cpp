@@ -21,6 +21,7 @@ void printUsage(std::ostream& os) {
        << "  study STUDY.yaml --out DIR   run the cases of a parametric study in parallel and summarise them\n"
        << "  compare RESULT REFERENCE     agreement (MAD, RMSE, r, r^2, R^2) of a result and a reference curve\n"
        << "  plot TABLE.csv --out F.svg   draw columns of a CSV table against flexion (or another column)\n"
+       << "  mpfl [MODEL.yaml] --out DIR  MPFL graft isometry map and the sweeps with a graft in place\n"
        << "\n"
        << "'trochlea <command> --help' explains each command. Files use mm, degrees, N, kg.\n";
 }
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     if (command == "study") return trochlea::app::studyCommand(args);
     if (command == "compare") return trochlea::app::compareCommand(args);
     if (command == "plot") return trochlea::app::plotCommand(args);
+    if (command == "mpfl") return trochlea::app::mpflCommand(args);
     std::cerr << "trochlea: unknown command '" << command
               << "' (commands: run, check, geometry, study, compare, plot; see --help)\n";
     return 1;
