@@ -39,5 +39,8 @@ check "plot a result column" 0 "plot: 1 column" "$exe" plot "$scratch/run/result
 grep -q '<svg' "$scratch/run/pf.svg" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL plot wrote no SVG"; }
 check "plot an unknown column" 2 "no such column" "$exe" plot "$scratch/run/results.csv" --y nope --out "$scratch/run/x.svg"
 check "study time limit must be positive" 1 "--case-time-limit must be > 0" "$exe" study x.yaml --out "$scratch/s" --case-time-limit 0
+check "mpfl map and graft sweeps" 0 "graft_schoettle" "$exe" mpfl --flexion 0:40:2 --grid 5 --out "$scratch/mpfl"
+[[ $(grep -vc '^#' "$scratch/mpfl/isometry.csv") -eq 76 && -s "$scratch/mpfl/isometry_central.svg" && -s "$scratch/mpfl/graft_sweeps.csv" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL mpfl outputs (isometry.csv: header + 5 x 5 x 3 rows, heat maps, sweeps)"; }
+check "mpfl bad --knee" 2 "--knee" "$exe" mpfl --knee nope --out "$scratch/mpfl2"
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]
