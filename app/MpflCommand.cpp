@@ -5,6 +5,7 @@
 #include "app/Commands.h"
 #include "app/FlexionRange.h"
 
+#include "bodies/ImplantGeometry.h"
 #include "engine/Error.h"
 #include "engine/ModelLoader.h"
 #include "engine/Units.h"
@@ -233,6 +234,7 @@ int mpflCommand(const std::vector<std::string>& args) {
             const char* name;
             Vec3 p_F;
         } grafts[] = {{"graft_best", best.p_F}, {"graft_schoettle", plane.origin_F}};
+        const ImplantGeometry implants = buildImplantGeometry(desc);
         for (const auto& gc : grafts) {
             GraftSpec g;
             g.p_F_femur = gc.p_F;
@@ -244,6 +246,11 @@ int mpflCommand(const std::vector<std::string>& args) {
             const double l0 = addGraft(m, g, track);
             std::printf("%s: femur (%.2f, %.2f, %.2f) mm to the %s attachment, rest length %.3f mm\n", gc.name,
                         toMm(gc.p_F[0]), toMm(gc.p_F[1]), toMm(gc.p_F[2]), att.name.c_str(), toMm(l0));
+            const auto wraps = graftWrapAngles(track, implants.femoral_M, implants.X_FM_femoral, gc.p_F, att.p_P);
+            if (!wraps.empty())
+                std::printf("  warning: %s's straight line passes through the femoral component at %zu tracked angles "
+                            "(%.1f to %.1f deg): it would wrap over the femur there (not modelled)\n",
+                            gc.name, wraps.size(), units::toDeg(wraps.front()), units::toDeg(wraps.back()));
             try {
                 cases.push_back({gc.name, trackPatella(m, sweep, TrackingKnee::Native), true});
             } catch (const SolveError& e) {

@@ -32,6 +32,42 @@ BundleDescription graftBundle(const GraftSpec& g, double rest_length_m) {
     return b;
 }
 
+bool segmentCrossesTriangle(const Vec3& a, const Vec3& b, const Vec3& v0, const Vec3& v1, const Vec3& v2) {
+    // Moller-Trumbore on the ray a + t (b - a), t in (0, 1).
+    const Vec3 d = b - a, e1 = v1 - v0, e2 = v2 - v0;
+    const Vec3 h = cross(d, e2);
+    const double det = dot(e1, h);
+    const double scale = d.norm() * e1.norm() * e2.norm();
+    if (std::abs(det) <= 1e-14 * scale) return false;  // parallel to the triangle's plane
+    const double inv = 1.0 / det;
+    const Vec3 s = a - v0;
+    const double u = inv * dot(s, h);
+    if (u < 0 || u > 1) return false;
+    const Vec3 q = cross(s, e1);
+    const double v = inv * dot(d, q);
+    if (v < 0 || u + v > 1) return false;
+    const double t = inv * dot(e2, q);
+    return t > 0 && t < 1;
+}
+
+std::vector<double> graftWrapAngles(const PatellaTrack& track, const TriangleMesh& mesh_M, const SimTK::Transform& X_FM,
+                                    const Vec3& p_F_femur, const Vec3& p_P_patella) {
+    std::vector<Vec3> v_F;
+    v_F.reserve(mesh_M.vertices.size());
+    for (const Vec3& v : mesh_M.vertices) v_F.push_back(X_FM * v);
+    std::vector<double> angles;
+    for (std::size_t k = 0; k < track.X_FP.size(); ++k) {
+        const Vec3 b = track.X_FP[k] * p_P_patella;
+        for (const auto& t : mesh_M.triangles) {
+            if (segmentCrossesTriangle(p_F_femur, b, v_F[t[0]], v_F[t[1]], v_F[t[2]])) {
+                angles.push_back(track.flexion[k]);
+                break;
+            }
+        }
+    }
+    return angles;
+}
+
 double addGraft(ModelDescription& model, const GraftSpec& g, const PatellaTrack& track) {
     const double l_fix = trackedLengthAt(track, g.p_F_femur, g.p_P_patella, g.fixation_flexion);
     const double l0 = graftRestLength(g, l_fix);

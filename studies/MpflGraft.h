@@ -3,6 +3,7 @@
 // (slack) length follows from its length at that angle in a tracked pose. SI: m, rad, N, N/m, N s/m.
 #pragma once
 
+#include "bodies/TriangleMesh.h"
 #include "engine/ModelDescription.h"
 #include "studies/MpflIsometry.h"
 
@@ -35,5 +36,15 @@ BundleDescription graftBundle(const GraftSpec& graft, double rest_length_m);
 // (trackedLengthAt).
 // Returns the rest length (m).
 double addGraft(ModelDescription& model, const GraftSpec& graft, const PatellaTrack& track);
+
+// Whether the straight segment a-b crosses the triangle (v0, v1, v2) strictly between its ends (same frame, m).
+bool segmentCrossesTriangle(const SimTK::Vec3& a, const SimTK::Vec3& b, const SimTK::Vec3& v0, const SimTK::Vec3& v1,
+                            const SimTK::Vec3& v2);
+
+// The tracked flexion angles (rad) at which the straight graft from p_F_femur to p_P_patella passes through the
+// femoral surface `mesh_M` placed by X_FM in the femur frame: a graft that would have to wrap over the femur there
+// (the straight-line length is then too short). Every triangle is tested (no acceleration structure).
+std::vector<double> graftWrapAngles(const PatellaTrack& track, const TriangleMesh& mesh_M, const SimTK::Transform& X_FM,
+                                    const SimTK::Vec3& p_F_femur, const SimTK::Vec3& p_P_patella);
 
 }  // namespace trochlea

@@ -242,3 +242,25 @@ TEST(MpflGraft, GraftReducesLateralShiftUnderALateralPull) {
     EXPECT_GT(taut, 3);
     EXPECT_GT(largestReduction, 0.001);  // the pull displaces the deficient button by ~5 mm in extension
 }
+
+TEST(MpflGraft, WrapDetectedWhereTheStraightLineCrossesASurface) {
+    // A rectangle (two triangles) in the plane x = 0.01 of the femur frame, |y| < 5.25 mm, |z| < 5 mm; the patella moves
+    // along +Y by 1 mm per degree from y = -20 mm (track of pure translations) with its attachment at x = 0.02:
+    // the line from the femoral point (0, 0, 0) crosses the rectangle while the attachment's |y| < 10.5 mm
+    // (the crossing at x = 0.01 is at half the attachment's y), i.e. at 10..30 deg.
+    PatellaTrack track;
+    for (int k = 0; k <= 40; ++k) {
+        track.flexion.push_back(units::deg(k));
+        track.X_FP.push_back(Transform(Rotation(), Vec3(0, -0.020 + 0.001 * k, 0)));
+    }
+    TriangleMesh sq;
+    sq.vertices = {Vec3(0.01, -0.00525, -0.005), Vec3(0.01, 0.00525, -0.005), Vec3(0.01, 0.00525, 0.005),
+                   Vec3(0.01, -0.00525, 0.005)};
+    sq.triangles = {{0, 1, 2}, {0, 2, 3}};
+    const auto a = graftWrapAngles(track, sq, Transform(), Vec3(0), Vec3(0.02, 0, 0.001));
+    ASSERT_EQ(a.size(), 21u);
+    EXPECT_NEAR(units::toDeg(a.front()), 10, 1e-9);
+    EXPECT_NEAR(units::toDeg(a.back()), 30, 1e-9);
+    // A segment ending before the square does not cross it.
+    EXPECT_FALSE(segmentCrossesTriangle(Vec3(0), Vec3(0.009, 0, 0), sq.vertices[0], sq.vertices[1], sq.vertices[2]));
+}
