@@ -210,10 +210,11 @@ namespace {
 
 // Every study shipped in data/studies parses and validates against its base model as it is.
 TEST(StudyFile, ShippedStudiesLoad) {
-    const std::map<std::string, std::size_t> expected = {{"kebbach_patellar_component.yaml", 23},
-                                                         {"michaud_alignment_quadriceps.yaml", 9},
-                                                         {"customised_tkr_dome_pfcl.yaml", 8},
-                                                         {"heegaard_passive_flexion.yaml", 1}};
+    const std::map<std::string, std::pair<std::size_t, std::string>> expected = {
+        {"kebbach_patellar_component.yaml", {23, "sweep"}},
+        {"michaud_alignment_quadriceps.yaml", {9, "seated-extension"}},
+        {"customised_tkr_dome_pfcl.yaml", {8, "sweep"}},
+        {"heegaard_passive_flexion.yaml", {1, "sweep"}}};
     std::size_t n = 0;
     for (const auto& e : std::filesystem::directory_iterator(test::dataDir() + "/studies")) {
         if (e.path().extension() != ".yaml") continue;
@@ -222,15 +223,16 @@ TEST(StudyFile, ShippedStudiesLoad) {
         Study s;
         ASSERT_NO_THROW(s = loadStudyFile(e.path().string()));
         ASSERT_TRUE(expected.count(name)) << "a study file this test does not know";
-        EXPECT_EQ(s.cases.size(), expected.at(name));
-        EXPECT_EQ(s.activity, "sweep");
+        EXPECT_EQ(s.cases.size(), expected.at(name).first);
+        EXPECT_EQ(s.activity, expected.at(name).second);
         ++n;
     }
     EXPECT_EQ(n, expected.size());
     const Study m = loadStudyFile(test::dataDir() + "/studies/michaud_alignment_quadriceps.yaml");
     EXPECT_EQ(m.cases.back().name, "quadriceps_ASIS");
-    EXPECT_NEAR(m.sweep.flexion_from, 10 * M_PI / 180, 1e-12);
-    EXPECT_NEAR(m.sweep.flexion_to, 80 * M_PI / 180, 1e-12);
+    EXPECT_NEAR(m.sweep.flexion_from, 80 * M_PI / 180, 1e-12);  // seated extension 80 -> 10 -> 80 deg
+    EXPECT_NEAR(m.sweep.flexion_to, 10 * M_PI / 180, 1e-12);
+    EXPECT_EQ(m.axis_column, "time_s");
     const Study h = loadStudyFile(test::dataDir() + "/studies/heegaard_passive_flexion.yaml");
     EXPECT_NEAR(h.cases[0].model.quadriceps.force_N, 40, 1e-12);
     EXPECT_NEAR(h.sweep.flexion_to, 135 * M_PI / 180, 1e-12);
