@@ -182,7 +182,7 @@ PfContactModel parsePfContact(YamlMap pf) {
 // to `to`, seated extension and back), and the options of each.
 void parseActivity(YamlMap activity, ModelDescription& model) {
     ActivitySettings& a = model.activity;
-    a.type = activity.choice("type", {"sweep", "passive-flexion", "seated-extension"});
+    a.type = activity.choice("type", {"sweep", "passive-flexion", "seated-extension", "squat"});
     const bool sweep = a.type == "sweep";
     YamlMap f = activity.map("flexion_deg");
     SweepActivity& s = model.sweep;

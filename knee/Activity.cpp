@@ -4,6 +4,7 @@
 #include "knee/PassiveFlexion.h"
 #include "knee/QuasiStaticSweep.h"
 #include "knee/SeatedExtension.h"
+#include "knee/Squat.h"
 
 #include <functional>
 #include <map>
@@ -17,6 +18,7 @@ const std::map<std::string, Maker>& registry() {
         {"sweep", [](const ModelDescription& m) { return std::make_unique<QuasiStaticSweep>(m.sweep, m.activity.tibia_free); }},
         {"passive-flexion", [](const ModelDescription& m) { return std::make_unique<PassiveFlexion>(m); }},
         {"seated-extension", [](const ModelDescription& m) { return std::make_unique<SeatedExtension>(m); }},
+        {"squat", [](const ModelDescription& m) { return std::make_unique<Squat>(m); }},
     };
     return r;
 }

@@ -2,6 +2,7 @@
 
 #include "engine/Units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <cstdio>
@@ -71,6 +72,7 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
         owned = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(knee.system());
     else
         owned = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(knee.system());
+    if (settings.control) settings.control(start);
     SimTK::Integrator& integ = *owned;
     integ.setAccuracy(settings.accuracy);
     integ.setConstraintTolerance(1e-6);
@@ -103,7 +105,21 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
         }
         if (k > 0) {
             try {
-                const SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(t);
+                SimTK::Integrator::SuccessfulStepStatus st;
+                if (settings.control) {
+                    // Control updates between the samples; the state change is handed to the integrator as an event.
+                    const double t0 = (k - 1) * settings.sample_interval_s;
+                    const int m = std::max(1, static_cast<int>(std::ceil(settings.sample_interval_s /
+                                                                         settings.control_interval_s - 1e-9)));
+                    for (int j = 1; j <= m; ++j) {
+                        st = ts.stepTo(j == m ? t : t0 + j * settings.sample_interval_s / m);
+                        if (st == SimTK::Integrator::EndOfSimulation) break;
+                        settings.control(integ.updAdvancedState());
+                        integ.reinitialize(SimTK::Stage::Dynamics, false);
+                    }
+                } else {
+                    st = ts.stepTo(t);
+                }
                 if (st == SimTK::Integrator::EndOfSimulation || ts.getTime() < t - 1e-9) {
                     knee.setState(ts.getState());
                     result.ok = false;

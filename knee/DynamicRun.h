@@ -32,6 +32,11 @@ struct DynamicRunSettings {
     double lift_off_min_load_N = 20;   // a condyle lifts off: zero load while the other carries more than this
     double dislocation_boi = 1.0;      // the patella dislocates: BOI beyond this (all of it lateral of the sulcus)
     std::function<bool()> time_limit_passed;  // checked between samples (a study case's time limit); may be empty
+    // A discrete-time controller (may be empty): called with the integrator's state at t = 0 and then every
+    // control_interval_s (sample times included), it may change Dynamics-stage variables (e.g. activations), held
+    // until its next call (zero-order hold, as computed muscle control updates its controls).
+    std::function<void(SimTK::State&)> control;
+    double control_interval_s = 0.005;
 };
 
 // The sample times of a run (s): 0, interval, ... up to duration.

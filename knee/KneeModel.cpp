@@ -129,6 +129,19 @@ KneeModel::KneeModel(ModelDescription description)
         tfContact_ = tf;
     }
 
+    for (const MuscleDescription& m : desc_.muscles) {
+        HillMuscleOptions o;
+        o.activation = HillMuscleOptions::Activation::Given;
+        o.curves = HillMuscleOptions::Curves::Unity;
+        auto* impl = new HillMuscle(forces_, matter_, m, indexById, o);
+        Force::Custom f(forces_, impl);
+        f.setDisabledByDefault(true);
+        muscleIndices_.push_back(f.getForceIndex());
+        muscles_.push_back(impl);
+    }
+    ankleLoad_ = new AnkleLoad(forces_, matter_, tibia_.getMobilizedBodyIndex());
+    Force::Custom(forces_, ankleLoad_);
+
     for (int i = 0; i < 6; ++i)
         patellaDampers_.emplace_back(forces_, patella_, MobilizerUIndex(i), 0.0);
     for (int i = 1; i < 6; ++i)
@@ -193,6 +206,41 @@ void KneeModel::enableTfContact(bool on) {
     if (on == !f.isDisabled(state_)) return;
     if (on) f.enable(state_);
     else f.disable(state_);
+}
+
+void KneeModel::enableMuscles(bool on) {
+    for (const ForceIndex i : muscleIndices_) {
+        const Force& f = forces_.getForce(i);
+        if (on) f.enable(state_);
+        else f.disable(state_);
+    }
+}
+
+bool KneeModel::musclesEnabled() const {
+    return !muscleIndices_.empty() && !forces_.getForce(muscleIndices_.front()).isDisabled(state_);
+}
+
+void KneeModel::setActivations(const std::vector<double>& a) {
+    if (a.size() != muscles_.size())
+        throw InputError("knee: " + std::to_string(a.size()) + " activations for " + std::to_string(muscles_.size()) +
+                         " muscles");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (!(a[i] >= 0 && a[i] <= 1))
+            throw InputError("knee: activation " + std::to_string(a[i]) + " of " + muscles_[i]->name() +
+                             " outside [0, 1]");
+        muscles_[i]->setActivation(state_, a[i]);
+    }
+}
+
+std::vector<double> KneeModel::activations() const {
+    std::vector<double> a;
+    for (const HillMuscle* m : muscles_) a.push_back(m->getActivation(state_));
+    return a;
+}
+
+void KneeModel::setAnkleLoad(const Vec3& p_TA, const Vec3& p_FH, double magnitude_N) {
+    ankleLoad_->setLine(p_TA, p_FH);
+    ankleLoad_->setMagnitude(state_, magnitude_N);
 }
 
 void KneeModel::setTibiaDamping(double rotational, double translational) {

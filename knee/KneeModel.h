@@ -10,6 +10,8 @@
 #include "contact/SphereMeshContactForce.h"
 #include "engine/ModelDescription.h"
 #include "forces/BundleForce.h"
+#include "forces/HillMuscle.h"
+#include "knee/AnkleLoad.h"
 #include "forces/QuadricepsForce.h"
 
 #include <Simbody.h>
@@ -87,6 +89,20 @@ public:
     // The tibiofemoral contact, or nullptr when the model has none.
     const ElasticFoundationContactForce* tfContact() const { return tfContact_; }
 
+    // The model's muscles (its `muscles:` section), one HillMuscle each (Thelen 2003 curves, rigid tendon,
+    // activation given: set by a controller), in the description's order. Disabled by default, so activities that
+    // drive the single-line quadriceps see no muscle forces (not even passive ones) until enableMuscles(true).
+    const std::vector<const HillMuscle*>& muscles() const { return muscles_; }
+    void enableMuscles(bool on);
+    bool musclesEnabled() const;
+    // Activations in [0, 1], one per muscle (InputError for a wrong count or a value outside [0, 1]).
+    void setActivations(const std::vector<double>& activations);
+    std::vector<double> activations() const;
+    // The knee rig's ankle load on the tibia (AnkleLoad.h): zero until set. Points in m (ankle in the tibia frame,
+    // hip in the femur frame), magnitude in N.
+    void setAnkleLoad(const SimTK::Vec3& p_TA, const SimTK::Vec3& p_FH, double magnitude_N);
+    const AnkleLoad& ankleLoad() const { return *ankleLoad_; }
+
 private:
     ModelDescription desc_;
     ImplantGeometry implants_;
@@ -105,6 +121,9 @@ private:
     SimTK::Constraint::PrescribedMotion flexionConstraint_;
     double flexionSign_ = -1;
     std::vector<const BundleForce*> bundles_;
+    std::vector<const HillMuscle*> muscles_;  // owned by the force subsystem
+    std::vector<SimTK::ForceIndex> muscleIndices_;
+    AnkleLoad* ankleLoad_ = nullptr;          // owned by the force subsystem
     std::vector<double> slackLengths_;
     std::vector<SimTK::Force::MobilityLinearDamper> patellaDampers_, tibiaDampers_;
     SimTK::State state_;

@@ -26,7 +26,11 @@ double patellarTendonForce(const KneeModel& knee) {
 }
 
 KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, bool tfContact)
-    : dynamic_(dynamic), tf_(tfContact && knee.tfContact()), rim_(knee.implants().button_cap_half_angle) {
+    : KneeRecorder(knee, dynamic, KneeRecorderOptions{}, tfContact) {}
+
+KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, KneeRecorderOptions options, bool tfContact)
+    : dynamic_(dynamic), tf_(tfContact && knee.tfContact()), rim_(knee.implants().button_cap_half_angle),
+      options_(std::move(options)) {
     if (dynamic_) columns_.push_back("time_s");
     const std::vector<std::string> base = {"flexion_deg",
                 "tibia_adduction_deg",
@@ -67,6 +71,14 @@ KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, bool tfContact)
     }
     for (const char* c : {"eq_residual_force_N", "eq_residual_moment_Nmm", "eq_iterations", "eq_converged"})
         columns_.push_back(c);
+    if (options_.muscles)
+        for (const HillMuscle* m : knee.muscles())
+            for (const char* c : {"_activation", "_fibre_length_mm", "_force_N"}) columns_.push_back(m->name() + c);
+    if (options_.body_weight_N > 0) {
+        columns_.push_back("pf_contact_total_BW");
+        if (tf_) columns_.push_back("tf_contact_total_BW");
+    }
+    columns_.insert(columns_.end(), options_.extra_columns.begin(), options_.extra_columns.end());
 }
 
 CsvTable KneeRecorder::makeTable(const std::string& activity) const {
@@ -156,6 +168,19 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
     else
         row.insert(row.end(), {eq.residual_force_N, eq.residual_moment_Nm * 1e3, double(eq.iterations),
                                eq.converged ? 1.0 : 0.0});
+    if (options_.muscles) {
+        const bool on = knee.musclesEnabled();
+        for (const HillMuscle* m : knee.muscles())
+            row.insert(row.end(), {m->getActivation(s), toMm(m->calcFibreLength(s)), on ? m->calcTension(s) : 0.0});
+    }
+    if (options_.body_weight_N > 0) {
+        row.push_back(pf.total_N / options_.body_weight_N);
+        if (tf_) row.push_back(knee.tfContact()->evaluate(s).total.load_N / options_.body_weight_N);
+    }
+    if (options_.extra_values) {
+        const std::vector<double> extra = options_.extra_values(knee);
+        row.insert(row.end(), extra.begin(), extra.end());
+    }
     return row;
 }
 
