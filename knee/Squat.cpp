@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 
@@ -102,8 +101,6 @@ Squat::Squat(const ModelDescription& m) : Squat(m, SquatSettings{}) {}
 
 Squat::Squat(const ModelDescription& m, const SquatSettings& s) : squat_(s) {
     squat_.speed = m.activity.speed;
-    if (const char* g = std::getenv("TROCHLEA_SQUAT_GAINS"))  // TEMPORARY tuning hook
-        std::sscanf(g, "%lf,%lf,%lf", &squat_.kp_N_per_rad, &squat_.kd_Ns_per_rad, &squat_.control_interval_s);
     if (m.activity.range_given && m.activity.type == name()) {
         squat_.from = m.sweep.flexion_from;
         squat_.to = m.sweep.flexion_to;

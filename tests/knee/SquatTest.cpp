@@ -115,25 +115,38 @@ TEST(Squat, TracksZeroToNinetyAndBack) {
     EXPECT_GT(muscleAtDeepest, 1000.0);
 }
 
-// A body weight beyond what the quadriceps can hold: the sharing hits full activation and says so in the table
-// (sharing_feasible 0, a positive shortfall, every bundle at activation 1) instead of hiding it.
+// A body weight beyond what the quadriceps can hold: ten times the default (3.7 kN at the ankle). The static
+// single-line force grows with flexion (925 N at 30 deg and 1354 N at 40 deg for the default 368 N in the test
+// above), so from 0 deg the squat needs more than the five bundles' 11.8 kN of maximum isometric force before
+// 40 deg. The sharing then hits full activation and says so in the table (sharing_feasible 0, a positive shortfall,
+// every bundle at activation 1) instead of hiding it; the run may fail afterwards (the knee cannot be held).
 TEST(Squat, ReportsInfeasibleSharingWhenTheLoadIsHuge) {
     ModelDescription d = test::defaultModel();
     d.activity.range_given = true;
     d.activity.type = "squat";
-    d.sweep.flexion_from = units::deg(40);
+    d.activity.speed = units::deg(45);
+    d.activity.stop_on_lift_off = false;
+    d.sweep.flexion_from = 0;
     d.sweep.flexion_to = units::deg(45);
     KneeModel knee(d);
     SquatSettings rig;
-    // 5 kN at the ankle: at 40 deg the static single-line force is about 3.7 x the ankle load (the test above's
-    // model), about 18 kN, beyond the five bundles' 11.8 kN of maximum isometric force.
-    rig.body_weight_N = 10000;
+    rig.body_weight_N *= 10;
     Squat squat(d, rig);
     const ActivityResult r = squat.run(knee);
+    std::printf("huge load: %s\n", r.ok ? "run completed" : r.failure.c_str());
     ASSERT_FALSE(r.table.rows().empty()) << r.failure;
     const auto feasible = r.table.column("sharing_feasible"), shortfall = r.table.column("sharing_shortfall_N");
-    EXPECT_EQ(feasible.front(), 0.0);
-    EXPECT_GT(shortfall.front(), 0.0);
+    const auto command = r.table.column("quadriceps_command_N");
+    EXPECT_EQ(feasible.front(), 1.0) << "the start (0 deg) is within the muscles' capacity";
+    std::size_t first = feasible.size();
+    for (std::size_t i = 0; i < feasible.size(); ++i)
+        if (feasible[i] == 0.0) {
+            first = i;
+            break;
+        }
+    ASSERT_LT(first, feasible.size()) << "no infeasible sharing reported";
+    EXPECT_GT(shortfall[first], 0.0);
+    EXPECT_GT(command[first], 10000.0);
     for (const HillMuscle* m : knee.muscles())
-        EXPECT_EQ(r.table.column(m->name() + "_activation").front(), 1.0) << m->name();
+        EXPECT_EQ(r.table.column(m->name() + "_activation")[first], 1.0) << m->name();
 }
