@@ -42,6 +42,8 @@ public:
     Squat(const ModelDescription& model, const SquatSettings& settings);
     std::string name() const override { return "squat"; }
     ActivityResult run(KneeModel& knee) override;
+    std::string axisColumn() const override { return "time_s"; }
+    std::vector<double> axisValues() const override { return sampleTimes(settings_); }
     const SquatSettings& settings() const { return squat_; }
 
     static constexpr double kTableStepDeg = 1;
