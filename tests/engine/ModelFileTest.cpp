@@ -249,9 +249,9 @@ TEST(ModelFileErrors, BadBodyName) {
 TEST(ModelFileErrors, BadEnum) {
     EXPECT_EQ(parseError(editedDefault("side: right", "side: up")),
               "default.yaml:8: key 'side': expected one of right, left, got 'up'");
-    EXPECT_EQ(parseError(editedDefault("type: sweep", "type: squat")),
-              "default.yaml:159: key 'activity.type': expected one of sweep, passive-flexion, seated-extension, got "
-              "'squat'");
+    EXPECT_EQ(parseError(editedDefault("type: sweep", "type: lunge")),
+              "default.yaml:159: key 'activity.type': expected one of sweep, passive-flexion, seated-extension, squat, "
+              "got 'lunge'");
 }
 
 TEST(ModelFileErrors, UnsortedTable) {

@@ -122,7 +122,7 @@ TEST(StudyFile, BadHeaderAndActivity) {
     };
     EXPECT_EQ(err("name: t\nbase_model: nothere.yaml\nactivity: {type: sweep}\nvariations: []\n")
                   .rfind("t.yaml:2: key 'base_model': model file '", 0), 0u);
-    EXPECT_NE(err("name: t\nbase_model: default.yaml\nactivity: {type: squat, flexion_deg: {from: 0, to: 9, "
+    EXPECT_NE(err("name: t\nbase_model: default.yaml\nactivity: {type: lunge, flexion_deg: {from: 0, to: 9, "
                   "step: 1}}\nvariations: []\n").find("t.yaml:3: key 'activity.type'"), std::string::npos);
     EXPECT_EQ(err("name: t\nbase_model: default.yaml\nactivity: {type: sweep, flexion_deg: {from: 9, to: 0, "
                   "step: 1}}\nvariations: []\n"),
