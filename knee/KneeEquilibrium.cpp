@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace trochlea {
 
@@ -174,6 +175,41 @@ KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bo
         quad = rep.quadriceps_force_N;
     }
     return rep;
+}
+
+StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEquilibriumReport& start, double from,
+                                                 double to, double step_rad, const std::function<bool()>& stop) {
+    KneeEquilibriumSolver solver(knee, true);
+    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(to - from) / step_rad)));
+    std::vector<std::pair<double, double>> rows{{from, start.quadriceps_force_N}};
+    StaticQuadricepsTable table;
+    KneeEquilibriumReport prev = start;
+    for (int i = 1; i <= n; ++i) {
+        if (stop && stop()) {
+            table.stopped = "time limit";
+            break;
+        }
+        const double a = from + (to - from) * i / n;
+        SimTK::Vec6 tq = prev.tibia_q;
+        tq[0] = a * knee.tibiaFlexionSign();
+        const KneeEquilibriumReport rep = solver.solve(tq, prev.eq.q, prev.quadriceps_force_N);
+        if (!rep.eq.converged) {
+            char buf[300];
+            std::snprintf(buf, sizeof buf, "the static quadriceps force at %.1f deg did not converge (%s); the "
+                          "table stops at %.1f deg", SimTK::convertRadiansToDegrees(a), rep.eq.message.c_str(),
+                          SimTK::convertRadiansToDegrees(rows.back().first));
+            table.stopped = buf;
+            break;
+        }
+        rows.emplace_back(a, rep.quadriceps_force_N);
+        prev = rep;
+    }
+    std::sort(rows.begin(), rows.end());
+    for (const auto& [a, f] : rows) {
+        table.flexion.push_back(a);
+        table.force.push_back(f);
+    }
+    return table;
 }
 
 }  // namespace trochlea

@@ -10,6 +10,10 @@
 #include "knee/KneeModel.h"
 #include "knee/PatellaEquilibrium.h"
 
+#include <functional>
+#include <string>
+#include <vector>
+
 namespace trochlea {
 
 struct KneeEquilibriumReport {
@@ -54,5 +58,17 @@ SimTK::Vec6 unloadedTibiaGuess(KneeModel& knee, const SimTK::Vec6& tibia_q, doub
 // 5 deg, the tibia starting on its path (unloaded as above, to 50 N) and the patella at the model's initial pose; with quadricepsUnknown the
 // quadriceps force is solved for at every step (guess: the model's force). Leaves the knee at the solution.
 KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bool quadricepsUnknown);
+
+// The quadriceps force that holds each flexion in static equilibrium (12 unknowns), from `start` (solved at `from`)
+// by continuation toward `to` in steps of at most step_rad; flexion ascending (rad), force in N. The table stops
+// early where a solve fails (`stopped` says where and why) or when `stop` returns true. Leaves the knee's state at
+// the last solution.
+struct StaticQuadricepsTable {
+    std::vector<double> flexion, force;
+    std::string stopped;  // empty when the whole range was solved
+};
+StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEquilibriumReport& start, double from,
+                                                 double to, double step_rad,
+                                                 const std::function<bool()>& stop = {});
 
 }  // namespace trochlea

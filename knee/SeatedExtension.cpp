@@ -140,32 +140,11 @@ ActivityResult SeatedExtension::run(KneeModel& knee) {
         return result;
     }
     const SimTK::State startState = knee.state();
-    KneeEquilibriumSolver solver(knee, true);
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(profile_.to - profile_.from) / units::deg(kTableStepDeg))));
-    std::vector<std::pair<double, double>> table;
-    table.emplace_back(profile_.from, start.quadriceps_force_N);
-    KneeEquilibriumReport prev = start;
-    for (int i = 1; i <= n; ++i) {
-        const double a = profile_.from + (profile_.to - profile_.from) * i / n;
-        SimTK::Vec6 tq = prev.tibia_q;
-        tq[0] = a * knee.tibiaFlexionSign();
-        const KneeEquilibriumReport rep = solver.solve(tq, prev.eq.q, prev.quadriceps_force_N);
-        if (!rep.eq.converged) {
-            std::snprintf(buf, sizeof buf, "the static quadriceps force at %.1f deg did not converge (%s); the "
-                          "controller's table stops at %.1f deg", units::toDeg(a), rep.eq.message.c_str(),
-                          units::toDeg(table.back().first));
-            result.table.addComment(buf);
-            break;
-        }
-        table.emplace_back(a, rep.quadriceps_force_N);
-        prev = rep;
-    }
-    std::sort(table.begin(), table.end());
-    std::vector<double> grid, force;
-    for (const auto& [a, f] : table) {
-        grid.push_back(a);
-        force.push_back(f);
-    }
+    const StaticQuadricepsTable table =
+        solveStaticQuadricepsTable(knee, start, profile_.from, profile_.to, units::deg(kTableStepDeg));
+    if (!table.stopped.empty()) result.table.addComment("controller: " + table.stopped);
+    const std::vector<double>& grid = table.flexion;
+    const std::vector<double>& force = table.force;
     knee.setState(startState);
     knee.setQuadricepsLaw(std::make_shared<TrackingQuadriceps>(knee, profile_, grid, force));
     DynamicRunSettings settings = settings_;

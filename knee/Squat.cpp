@@ -185,32 +185,13 @@ ActivityResult Squat::run(KneeModel& knee) {
         return result;
     }
     const SimTK::State startState = knee.state();
-    KneeEquilibriumSolver solver(knee, true);
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(profile_.to - profile_.from) /
-                                                         units::deg(kTableStepDeg))));
-    std::vector<std::pair<double, double>> table;
-    table.emplace_back(profile_.from, start.quadriceps_force_N);
-    KneeEquilibriumReport prev = start;
-    for (int i = 1; i <= n; ++i) {
-        if (deadlinePassed()) break;
-        const double a = profile_.from + (profile_.to - profile_.from) * i / n;
-        SimTK::Vec6 tq = prev.tibia_q;
-        tq[0] = a * knee.tibiaFlexionSign();
-        const KneeEquilibriumReport rep = solver.solve(tq, prev.eq.q, prev.quadriceps_force_N);
-        if (!rep.eq.converged) {
-            std::snprintf(buf, sizeof buf, "the static quadriceps force at %.1f deg did not converge (%s); the "
-                          "controller's table stops at %.1f deg", units::toDeg(a), rep.eq.message.c_str(),
-                          units::toDeg(table.back().first));
-            result.table.addComment(buf);
-            break;
-        }
-        table.emplace_back(a, rep.quadriceps_force_N);
-        prev = rep;
-    }
-    std::sort(table.begin(), table.end());
+    const StaticQuadricepsTable table = solveStaticQuadricepsTable(
+        knee, start, profile_.from, profile_.to, units::deg(kTableStepDeg), [this] { return deadlinePassed(); });
+    if (!table.stopped.empty()) result.table.addComment("controller: " + table.stopped);
     std::vector<double> grid, force;
     std::string every10 = "static single-line quadriceps force (deg: N):";
-    for (const auto& [a, f] : table) {
+    for (std::size_t i = 0; i < table.flexion.size(); ++i) {
+        const double a = table.flexion[i], f = table.force[i];
         grid.push_back(a);
         force.push_back(std::max(0.0, f));
         const double deg = units::toDeg(a);

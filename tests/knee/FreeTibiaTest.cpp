@@ -180,7 +180,9 @@ TEST(PassiveFlexion, SlowMotionAgreesWithTheQuasiStaticSweep) {
     const auto fq = rq.table.column("flexion_deg"), pq = rq.table.column("patella_flexion_deg");
     for (std::size_t j = 0; j < fq.size(); ++j)
         for (std::size_t i = 0; i < fd.size(); ++i)
-            if (std::abs(fd[i] - fq[j]) < 1e-6) EXPECT_NEAR(pd[i], pq[j], 0.5) << "at " << fq[j] << " deg";
+            if (std::abs(fd[i] - fq[j]) < 1e-6) {
+                EXPECT_NEAR(pd[i], pq[j], 0.5) << "at " << fq[j] << " deg";
+            }
 }
 
 }  // namespace
