@@ -97,7 +97,8 @@ std::vector<std::string> writeStudyFigures(const Study& study, const std::vector
         const CsvTable curves = readCsvTable((fs::path(out_dir) / ("curves_" + output + ".csv")).string());
         LinePlot lines;
         lines.title = study.name + ": " + outputAxisLabel(output);
-        lines.x_label = study.axis_column == "time_s" ? "time (s)" : "knee flexion (deg)";
+        const std::string x_label = study.axis_column == "time_s" ? "time (s)" : "knee flexion (deg)";
+        lines.x_label = x_label;
         lines.y_label = outputAxisLabel(output);
         const std::vector<double> flexion = curves.column(study.axis_column);
         for (std::size_t i = 0; i < study.cases.size(); ++i)
@@ -105,26 +106,30 @@ std::vector<std::string> writeStudyFigures(const Study& study, const std::vector
         written.push_back((dir / ("curves_" + output + ".svg")).string());
         writeTextFileAtomically(written.back(), renderLinePlotSvg(lines));
 
+        // The cases other than the nominal, with their RMSE and peak change against it, in the study's order.
+        std::vector<std::string> compared;
+        std::vector<double> rmse, peak_change_pct;
+        for (const OutputSummary& s : summary)
+            if (s.output == output && s.case_name != study.cases.front().name) {
+                compared.push_back(s.case_name);
+                rmse.push_back(s.rmse_vs_nominal);
+                peak_change_pct.push_back(s.peak_change_pct);
+            }
+        if (compared.empty()) continue;  // a study of the nominal alone has nothing to compare
+
         RadarPlot radar;
         radar.title = study.name + ": RMSE vs nominal, " + outputAxisLabel(output);
         radar.value_label = "RMSE of " + outputAxisLabel(output) + " against the nominal curve over the flexion range";
-        for (const OutputSummary& s : summary)
-            if (s.output == output && s.case_name != study.cases.front().name) {
-                radar.spokes.push_back(s.case_name);
-                radar.values.push_back(s.rmse_vs_nominal);
-            }
-        if (radar.spokes.empty()) continue;  // a study of the nominal alone has nothing to compare
+        radar.spokes = compared;
+        radar.values = rmse;
         written.push_back((dir / ("radar_rmse_" + output + ".svg")).string());
         writeTextFileAtomically(written.back(), renderRadarPlotSvg(radar));
 
         BarChart bars;
         bars.title = study.name + ": peak change vs nominal, " + outputAxisLabel(output);
         bars.value_label = "change of the peak of " + outputAxisLabel(output) + " against the nominal (%)";
-        for (const OutputSummary& s : summary)
-            if (s.output == output && s.case_name != study.cases.front().name) {
-                bars.labels.push_back(s.case_name);
-                bars.values.push_back(s.peak_change_pct);
-            }
+        bars.labels = compared;
+        bars.values = peak_change_pct;
         written.push_back((dir / ("bars_peak_change_" + output + ".svg")).string());
         writeTextFileAtomically(written.back(), renderBarChartSvg(bars));
 
@@ -133,7 +138,7 @@ std::vector<std::string> writeStudyFigures(const Study& study, const std::vector
         for (const auto& [factor, members] : factorGroups(study)) {
             LinePlot plot;
             plot.title = study.name + ": " + factor;
-            plot.x_label = study.axis_column == "time_s" ? "time (s)" : "knee flexion (deg)";
+            plot.x_label = x_label;
             plot.y_label = outputAxisLabel(output);
             plot.series.push_back({study.cases.front().name, flexion, curves.column(study.cases.front().name), true});
             for (const std::size_t i : members)
