@@ -241,6 +241,15 @@ struct QuadricepsLoad {
 struct PfContactModel {
     double hunt_crossley_damping = 0.5;   // c_H in s/m: F = F_hertz (1 + 1.5 c_H ddelta/dt)
     bool use_mesh_curvature = true;       // Hertz with the femoral surface's local curvature (else sphere radius only)
+    // Which PF contact: Sphere (the button's sphere against the femoral mesh, Hertz per region) or Mesh (the
+    // button mesh against the femoral mesh, elastic foundation as the TF contact, contact/PfMeshContact.h: the
+    // button's polyethylene layer, modulus and Poisson ratio from patellar_button.material, on a rigid component;
+    // c_H above as the per-triangle Hunt-Crossley damping). use_mesh_curvature is a Sphere option only.
+    enum class Model { Sphere, Mesh };
+    Model model = Model::Sphere;
+    double layer_thickness = 0;           // m, Mesh: 0 takes the button mesh's extent along its cap axis
+    double max_proximity = 0.002;         // m, Mesh: depths accepted along the rays, [0, max]
+    bool nonlinear = false;               // Mesh: P = -K ln(1 - d/h) instead of K d/h
 };
 
 // The tibiofemoral elastic-foundation contact between the femoral component and the tibial insert (DESIGN.md

@@ -174,6 +174,7 @@ PfContactModel parsePfContact(YamlMap pf) {
     c.hunt_crossley_damping =
         pf.number("hunt_crossley_damping_s_per_m", "s/m", NumberRange::nonNegative(), c.hunt_crossley_damping);
     if (auto v = pf.find("use_mesh_curvature")) c.use_mesh_curvature = v->boolean();
+    parsePfContactModelKeys(pf, c);
     pf.finish();
     return c;
 }

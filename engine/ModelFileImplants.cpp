@@ -184,4 +184,19 @@ PatellarButton parsePatellarButton(YamlMap c, const Context& ctx) {
     return pb;
 }
 
+void parsePfContactModelKeys(YamlMap& pf, PfContactModel& c) {
+    if (auto v = pf.find("model"))
+        c.model = v->choice({"sphere", "mesh"}) == "mesh" ? PfContactModel::Model::Mesh : PfContactModel::Model::Sphere;
+    if (c.model == PfContactModel::Model::Sphere) {
+        const std::string why = "applies to model: mesh only (the elastic-foundation PF contact)";
+        pf.forbid("layer_thickness_mm", why);
+        pf.forbid("max_proximity_mm", why);
+        pf.forbid("law", why);
+        return;
+    }
+    c.layer_thickness = lengthMm(pf, "layer_thickness_mm", kPositive, c.layer_thickness);
+    c.max_proximity = lengthMm(pf, "max_proximity_mm", kPositive, c.max_proximity);
+    if (auto law = pf.find("law")) c.nonlinear = law->choice({"linear", "nonlinear"}) == "nonlinear";
+}
+
 }  // namespace trochlea::modelfile

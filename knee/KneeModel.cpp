@@ -6,6 +6,9 @@
 #include "knee/KneeCoordinates.h"
 #include "knee/ReferencePose.h"
 #include "contact/HertzLaw.h"
+#include "contact/PfMeshContact.h"
+
+#include <stdexcept>
 
 namespace trochlea {
 
@@ -98,6 +101,8 @@ KneeModel::KneeModel(ModelDescription description)
     Force::Custom(forces_, quad);
     quadriceps_ = quad;
 
+    if (desc_.pf_contact.model == PfContactModel::Model::Mesh) buildPfMeshContact();
+    else {
     SphereContactParams cp;
     cp.p_PS = implants_.button_sphere_P.centre;
     cp.radius = implants_.button_sphere_P.radius;
@@ -118,6 +123,7 @@ KneeModel::KneeModel(ModelDescription description)
                                                patella_.getMobilizedBodyIndex(), cp);
     Force::Custom(forces_, contact);
     pfContact_ = contact;
+    }
 
     if (desc_.tf_contact) {
         tibialScene_ = std::make_shared<const MeshScene>(implants_.tibial_M);
@@ -286,5 +292,36 @@ void KneeModel::prescribeTibiaFlexion(const Function* flexion_of_time) {
 }
 
 bool KneeModel::tibiaFlexionPrescribed() const { return !flexionConstraint_.isDisabled(state_); }
+
+void KneeModel::buildPfMeshContact() {
+    buttonScene_ = std::make_shared<const MeshScene>(implants_.button_M);
+    PfMeshLayer layer;
+    layer.E = desc_.patellar_button.material.youngs_modulus_pa;
+    layer.nu = desc_.patellar_button.material.poisson_ratio;
+    const Vec3 capAxis_M = ~implants_.X_PM_button.R() * implants_.button_cap_axis_P;
+    layer.thickness = desc_.pf_contact.layer_thickness > 0 ? desc_.pf_contact.layer_thickness
+                                                           : meshExtentAlong(implants_.button_M, capAxis_M);
+    if (!(layer.thickness > 0)) throw InputError("pf_contact: the button mesh has no extent along its cap axis");
+    layer.max_proximity = desc_.pf_contact.max_proximity;
+    layer.nonlinear = desc_.pf_contact.nonlinear;
+    layer.hunt_crossley_damping = desc_.pf_contact.hunt_crossley_damping;
+    layer.lateral_is_plus_z = desc_.side == Side::Right;
+    const BodyMesh button{patella_.getMobilizedBodyIndex(), implants_.X_PM_button, buttonScene_};
+    const BodyMesh femoral{matter_.Ground().getMobilizedBodyIndex(), implants_.X_FM_femoral, femoralScene_};
+    auto* pf = new ElasticFoundationContactForce(matter_, button, femoral, pfMeshContactOptions(layer),
+                                                 EfCasting::First, patella_.getMobilizedBodyIndex());
+    Force::Custom(forces_, pf);
+    pfMeshContact_ = pf;
+}
+
+const SphereMeshContactForce& KneeModel::pfContact() const {
+    if (!pfContact_) throw std::logic_error("KneeModel::pfContact: the model uses the mesh PF contact");
+    return *pfContact_;
+}
+
+PfContactResult KneeModel::evaluatePfContact(const SimTK::State& state) const {
+    if (pfContact_) return pfContact_->evaluate(state);
+    return summarizePfMeshContact(pfMeshContact_->evaluate(state));
+}
 
 }  // namespace trochlea

@@ -79,7 +79,13 @@ public:
 
     SimTK::MobilizedBodyIndex tibiaIndex() const { return tibia_.getMobilizedBodyIndex(); }
     SimTK::MobilizedBodyIndex patellaIndex() const { return patella_.getMobilizedBodyIndex(); }
-    const SphereMeshContactForce& pfContact() const { return *pfContact_; }
+    // The sphere PF contact (pf_contact model: sphere, the default); throws std::logic_error for model: mesh.
+    const SphereMeshContactForce& pfContact() const;
+    // The elastic-foundation PF contact (model: mesh: the button mesh casting on the femoral mesh), else nullptr.
+    const ElasticFoundationContactForce* pfMeshContact() const { return pfMeshContact_; }
+    // The PF contact of either model as a PfContactResult (state realized to Velocity; the mesh model's loads
+    // are its elastic part, contact/PfMeshContact.h).
+    PfContactResult evaluatePfContact(const SimTK::State& state) const;
     const std::vector<const BundleForce*>& bundles() const { return bundles_; }
     const std::vector<double>& slackLengths() const { return slackLengths_; }
     const QuadricepsForce& quadriceps() const { return *quadriceps_; }
@@ -104,6 +110,8 @@ public:
     const AnkleLoad& ankleLoad() const { return *ankleLoad_; }
 
 private:
+    void buildPfMeshContact();  // pf_contact model: mesh
+
     ModelDescription desc_;
     ImplantGeometry implants_;
     std::shared_ptr<const MeshScene> femoralScene_, tibialScene_;
@@ -112,7 +120,9 @@ private:
     SimTK::GeneralForceSubsystem forces_;
     SimTK::MobilizedBody::Bushing tibia_;
     SimTK::MobilizedBody::Bushing patella_;
-    const SphereMeshContactForce* pfContact_ = nullptr;  // owned by the force subsystem
+    const SphereMeshContactForce* pfContact_ = nullptr;  // owned by the force subsystem; null for model: mesh
+    std::shared_ptr<const MeshScene> buttonScene_;        // model: mesh only
+    const ElasticFoundationContactForce* pfMeshContact_ = nullptr;  // model: mesh only
     QuadricepsForce* quadriceps_ = nullptr;  // owned by the force subsystem
     const ElasticFoundationContactForce* tfContact_ = nullptr;
     SimTK::ForceIndex tfContactIndex_;

@@ -29,7 +29,7 @@ KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, bool tfContact)
     : KneeRecorder(knee, dynamic, KneeRecorderOptions{}, tfContact) {}
 
 KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, KneeRecorderOptions options, bool tfContact)
-    : dynamic_(dynamic), tf_(tfContact && knee.tfContact()), rim_(knee.implants().button_cap_half_angle),
+    : dynamic_(dynamic), tf_(tfContact && knee.tfContact()), pfMesh_(knee.pfMeshContact() != nullptr), rim_(knee.implants().button_cap_half_angle),
       options_(std::move(options)) {
     if (dynamic_) columns_.push_back("time_s");
     const std::vector<std::string> base = {"flexion_deg",
@@ -59,6 +59,8 @@ KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, KneeRecorderOpti
                 "patellar_tendon_force_N",
                 "pt_quad_ratio"};
     columns_.insert(columns_.end(), base.begin(), base.end());
+    if (pfMesh_)
+        for (const char* c : {"pf_contact_area_mm2", "pf_max_pressure_MPa"}) columns_.push_back(c);
     if (tf_)
         for (const char* c : {"tf_contact_total_N", "tf_contact_medial_N", "tf_contact_lateral_N",
                               "tf_medial_cop_x_mm", "tf_medial_cop_z_mm", "tf_lateral_cop_x_mm", "tf_lateral_cop_z_mm",
@@ -100,6 +102,11 @@ CsvTable KneeRecorder::makeTable(const std::string& activity) const {
     t.addComment("pf_contact_rim_angle_deg: largest angle of a contact point from the button's axis, seen from its "
                  "sphere centre; the button's rim is at " + std::to_string(toDeg(rim_)) +
                  " deg (beyond it: edge loading, modelled as the sphere continued)");
+    if (pfMesh_)
+        t.addComment("pf_contact (model: mesh): elastic-foundation load (sum of pressure x area, elastic part) of the "
+                     "button mesh on the femoral component; medial/lateral by the side of the patellar XY plane "
+                     "each triangle lies on; pf_contact_regions: loaded compartments; pf_contact_x/y/z: centre of "
+                     "pressure; max_depth: deepest ray");
     if (tf_)
         t.addComment("tf_contact: elastic-foundation load (sum of pressure x area) on the tibial insert, medial and "
                      "lateral by the sign of z in the tibia frame; tf_*_cop_x/z: centres of pressure in the tibia "
@@ -124,7 +131,7 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
     row.insert(row.end(), {toDeg(pp.flexion), toDeg(pp.spin), toDeg(pp.tilt), toMm(lateralOf(pp.p_FP, d.side)),
                            toMm(pp.p_FP[0]), toMm(pp.p_FP[1])});
 
-    const PfContactResult pf = knee.pfContact().evaluate(s);
+    const PfContactResult pf = knee.evaluatePfContact(s);
     const SimTK::Transform& X_FP = knee.matter().getMobilizedBody(knee.patellaIndex()).getBodyTransform(s);
     const auto& lm = d.landmarksOf(BodyId::Patella);
     const Vec3 level = pf.regions.empty() ? X_FP * knee.implants().button_sphere_P.centre : pf.centre_of_force_G;
@@ -150,6 +157,10 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
     const double fq = knee.quadricepsForce();
     const double fpt = patellarTendonForce(knee);
     row.insert(row.end(), {fq, knee.quadriceps().isWrapping(s) ? 1.0 : 0.0, fpt, fq > 0 ? fpt / fq : kNaN});
+    if (pfMesh_) {  // the PF evaluation above left its result in the force
+        const EfContactResult& last = knee.pfMeshContact()->lastResult();
+        row.insert(row.end(), {last.total.area * 1e6, last.total.max_pressure * 1e-6});
+    }
 
     if (tf_) {
         const EfContactResult tf = knee.tfContact()->evaluate(s);

@@ -40,6 +40,7 @@ private:
     std::vector<std::string> columns_;
     bool dynamic_ = false;
     bool tf_ = false;
+    bool pfMesh_ = false;  // pf_contact model: mesh (area and peak pressure columns)
     double rim_ = 0;  // the button's rim angle (rad)
     KneeRecorderOptions options_;
 };
