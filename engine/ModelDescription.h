@@ -159,6 +159,16 @@ struct PathPoint {
     Vec3 station_B{0};  // m, in the body frame
 };
 
+// An analytic cylinder fixed in a body that a two-point bundle wraps over (forces/CylinderWrap.h: the shorter way
+// around, only while the straight line would cut it): a point on the axis and the axis direction in the body
+// frame, and the radius (m).
+struct BundleWrapCylinder {
+    BodyId body = BodyId::Tibia;
+    Vec3 centre_B{0};
+    Vec3 axis_B{0, 0, 1};   // unit
+    double radius = 0;
+};
+
 // A ligament bundle or tendon line: Blankevoort 1991 or a tension-only linear spring-damper, along a path of
 // points (origin, via points, insertion) fixed in bodies.
 struct BundleDescription {
@@ -173,6 +183,7 @@ struct BundleDescription {
     double transition_strain = 0.06;      // Blankevoort only
     double damping = 0.003;               // Blankevoort: N s (per unit strain rate); SpringDamper: N s/m
     std::vector<std::string> wrap_surfaces;  // names in ModelDescription::wrap_surfaces (not yet used by forces)
+    std::optional<BundleWrapCylinder> wrap_cylinder;  // the model file's `wrap:` (two-point paths only)
 };
 
 // A Hill-type muscle crossing the knee, with OpenSim's parameters (Millard 2012 or Thelen 2003), its path in the

@@ -78,7 +78,20 @@ BundleDescription parseBundle(YamlMap b) {
         d.slack_length_m = b.number("slack_length_mm", "mm", kPositive) * units::kMmToM;
     else
         d.reference_strain = b.number("reference_strain", "", NumberRange::greaterThan(-1));
-    d.path = parsePath(b.at("path", "a sequence of at least 2 points {body, point_mm}"));
+    const YamlValue path_v = b.at("path", "a sequence of at least 2 points {body, point_mm}");
+    d.path = parsePath(path_v);
+    if (auto w = b.optionalMap("wrap")) {
+        if (d.path.size() != 2)
+            w->fail("a wrap cylinder needs a path of exactly two points (origin and insertion), got " +
+                    std::to_string(d.path.size()));
+        BundleWrapCylinder c;
+        c.body = bodyFromName(w->choice("body", {"femur", "tibia", "patella"}));
+        c.centre_B = w->vec3("centre_mm", "mm") * units::kMmToM;
+        c.axis_B = unitVector(w->at("axis", "[x, y, z]: a nonzero direction"));
+        c.radius = w->number("radius_mm", "mm", kPositive) * units::kMmToM;
+        w->finish();
+        d.wrap_cylinder = c;
+    }
     b.finish();
     return d;
 }

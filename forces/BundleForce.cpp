@@ -25,6 +25,24 @@ void check(bool ok, const BundleDescription& bundle, const std::string& what) {
     if (!ok) throw InputError("bundle '" + bundle.name + "': " + what);
 }
 
+BundlePath pathOf(const BundleDescription& bundle, const std::array<SimTK::MobilizedBodyIndex, 3>& bodyIndexById) {
+    std::vector<BundlePath::Station> stations = stationsOf(bundle, bodyIndexById);
+    if (!bundle.wrap_cylinder) return BundlePath(std::move(stations));
+    const BundleWrapCylinder& w = *bundle.wrap_cylinder;
+    BodyWrapCylinder c;
+    c.body = bodyIndexById.at(static_cast<int>(w.body));
+    if (!c.body.isValid())
+        throw InputError("bundle '" + bundle.name + "': no mobilized body for the wrap cylinder's " + bodyName(w.body));
+    c.centre_B = w.centre_B;
+    c.axis_B = w.axis_B;
+    c.radius = w.radius;
+    try {
+        return BundlePath(std::move(stations), c);
+    } catch (const InputError& e) {
+        throw InputError("bundle '" + bundle.name + "': " + e.what());
+    }
+}
+
 }  // namespace
 
 double slackLengthOf(const BundleDescription& bundle, double reference_length) {
@@ -51,7 +69,7 @@ BundleForce::BundleForce(const SimTK::SimbodyMatterSubsystem& matter, const Bund
       group_(bundle.group),
       law_(bundle.law),
       path_((check(bundle.path.size() >= 2, bundle, "needs at least two path points"),
-             stationsOf(bundle, bodyIndexById))),
+             pathOf(bundle, bodyIndexById))),
       stiffness_(bundle.stiffness),
       slack_length_(slack_length_m),
       transition_strain_(bundle.transition_strain),

@@ -18,6 +18,26 @@ BundlePath::BundlePath(std::vector<Station> points_B) : points_B_(std::move(poin
         throw InputError("a bundle path needs at least two points, got " + std::to_string(points_B_.size()));
 }
 
+BundlePath::BundlePath(std::vector<Station> points_B, const BodyWrapCylinder& wrap) : BundlePath(std::move(points_B)) {
+    if (points_B_.size() != 2)
+        throw InputError("a wrapping bundle path needs exactly two points, got " + std::to_string(points_B_.size()));
+    if (!(wrap.radius > 0) || !(wrap.axis_B.norm() > 0))
+        throw InputError("a wrap cylinder needs a positive radius and a nonzero axis");
+    wrap_ = wrap;
+}
+
+WrapPath BundlePath::calcWrap_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
+    const SimTK::Transform& X_GC = matter.getMobilizedBody(wrap_->body).getBodyTransform(state);
+    const WrapCylinder cylinder_G{X_GC * wrap_->centre_B, X_GC.R() * wrap_->axis_B, wrap_->radius};
+    const Vec3 p_I = matter.getMobilizedBody(points_B_[0].first).findStationLocationInGround(state, points_B_[0].second);
+    const Vec3 p_O = matter.getMobilizedBody(points_B_[1].first).findStationLocationInGround(state, points_B_[1].second);
+    return calcCylinderWrap(p_I, p_O, cylinder_G);
+}
+
+bool BundlePath::isWrapping(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
+    return wrap_ && calcWrap_G(matter, state).wraps;
+}
+
 std::vector<Vec3> BundlePath::calcPoints_G(const SimTK::SimbodyMatterSubsystem& matter,
                                            const SimTK::State& state) const {
     std::vector<Vec3> points_G;
@@ -28,6 +48,7 @@ std::vector<Vec3> BundlePath::calcPoints_G(const SimTK::SimbodyMatterSubsystem& 
 }
 
 double BundlePath::calcLength(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
+    if (wrap_) return calcWrap_G(matter, state).length;
     auto location_G = [&](const Station& s) {
         return matter.getMobilizedBody(s.first).findStationLocationInGround(state, s.second);
     };
@@ -43,6 +64,22 @@ double BundlePath::calcLength(const SimTK::SimbodyMatterSubsystem& matter, const
 
 double BundlePath::calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter,
                                         const SimTK::State& state) const {
+    if (wrap_) {
+        // L depends on the end points seen from the cylinder's body C, dL = -u_I . dp_I - u_O . dp_O there: the
+        // end points' velocities relative to the points of C they pass over.
+        const WrapPath w = calcWrap_G(matter, state);
+        const auto& bc = matter.getMobilizedBody(wrap_->body);
+        double speed = 0;
+        const Vec3 u[2] = {w.u_I, w.u_O};
+        for (int i = 0; i < 2; ++i) {
+            const auto& b = matter.getMobilizedBody(points_B_[i].first);
+            const Vec3 p_G = b.findStationLocationInGround(state, points_B_[i].second);
+            const Vec3 v_G = b.findStationVelocityInGround(state, points_B_[i].second);
+            const Vec3 vC_G = bc.findStationVelocityInGround(state, bc.findStationAtGroundPoint(state, p_G));
+            speed -= ~u[i] * (v_G - vC_G);
+        }
+        return speed;
+    }
     double speed = 0;
     const auto& b0 = matter.getMobilizedBody(points_B_[0].first);
     Vec3 p_prev = b0.findStationLocationInGround(state, points_B_[0].second);
@@ -63,6 +100,19 @@ double BundlePath::calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& mat
 void BundlePath::applyTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                               double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
     if (tension == 0) return;
+    if (wrap_) {
+        const WrapPath w = calcWrap_G(matter, state);
+        const auto& [body_I, p_I] = points_B_[0];
+        const auto& [body_O, p_O] = points_B_[1];
+        matter.getMobilizedBody(body_I).applyForceToBodyPoint(state, p_I, tension * w.u_I, bodyForces);
+        matter.getMobilizedBody(body_O).applyForceToBodyPoint(state, p_O, tension * w.u_O, bodyForces);
+        if (w.wraps) {  // the cord pulls the cylinder toward its two straight segments
+            const auto& bc = matter.getMobilizedBody(wrap_->body);
+            bc.applyForceToBodyPoint(state, bc.findStationAtGroundPoint(state, w.p_TI), -tension * w.u_I, bodyForces);
+            bc.applyForceToBodyPoint(state, bc.findStationAtGroundPoint(state, w.p_TO), -tension * w.u_O, bodyForces);
+        }
+        return;
+    }
     const std::vector<Vec3> p_G = calcPoints_G(matter, state);
     for (std::size_t i = 1; i < points_B_.size(); ++i) {
         const Vec3 d = p_G[i] - p_G[i - 1];

@@ -1,8 +1,13 @@
-// A bundle's path: stations fixed in mobilized bodies (origin, via points, insertion) joined by straight segments.
+// A bundle's path: stations fixed in mobilized bodies (origin, via points, insertion) joined by straight segments,
+// or two stations wrapping over an analytic cylinder fixed in a body (CylinderWrap.h).
 // Lengths in m, speeds in m/s, tension in N; stations in their body frames, results expressed in ground (_G).
 #pragma once
 
+#include "forces/CylinderWrap.h"
+
 #include <Simbody.h>
+
+#include <optional>
 
 #include <utility>
 #include <vector>
@@ -12,14 +17,31 @@ namespace trochlea {
 // Length (m) of the polyline through the given points (any one frame).
 double pathLength(const std::vector<SimTK::Vec3>& points);
 
+// A cylinder fixed in a mobilized body B: a point on its axis and the axis direction in B, the radius (m).
+struct BodyWrapCylinder {
+    SimTK::MobilizedBodyIndex body;
+    SimTK::Vec3 centre_B{0}, axis_B{0, 0, 1};
+    double radius = 0;
+};
+
 class BundlePath {
 public:
     using Station = std::pair<SimTK::MobilizedBodyIndex, SimTK::Vec3>;  // body, p_BS (m)
 
     // At least two points; throws InputError otherwise.
     explicit BundlePath(std::vector<Station> points_B);
+    // Two points wrapping over `wrap` (the shorter way around, while the straight line would cut the cylinder):
+    // tension along the two end segments on the end bodies, the cord's pull -T (u_I + u_O) on the cylinder's body
+    // (at the tangent points, so that its moment is the frictionless contact's). Throws InputError unless two
+    // points and a positive radius and nonzero axis.
+    BundlePath(std::vector<Station> points_B, const BodyWrapCylinder& wrap);
 
     const std::vector<Station>& stations() const { return points_B_; }
+    const std::optional<BodyWrapCylinder>& wrapCylinder() const { return wrap_; }
+    // The wrapped path in ground (Position stage); requires a wrap cylinder.
+    WrapPath calcWrap_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
+    // True while the path touches its cylinder (false without one).
+    bool isWrapping(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
 
     // Positions of the path points in ground (state realized to Position).
     std::vector<SimTK::Vec3> calcPoints_G(const SimTK::SimbodyMatterSubsystem& matter,
@@ -35,6 +57,7 @@ public:
 
 private:
     std::vector<Station> points_B_;
+    std::optional<BodyWrapCylinder> wrap_;
 };
 
 }  // namespace trochlea

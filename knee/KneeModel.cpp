@@ -44,6 +44,15 @@ Body::Rigid rigidBody(const trochlea::MassProperties& mp) {
     return Body::Rigid(SimTK::MassProperties(mp.mass_kg, mp.p_BCom, I_com.shiftFromMassCenter(mp.p_BCom, mp.mass_kg)));
 }
 
+// Length of a bundle's path in the reference pose: straight segments, or the wrap over its cylinder.
+double referenceLength(const ReferencePose& ref, const BundleDescription& b) {
+    if (!b.wrap_cylinder) return ref.pathLength(b.path);
+    const BundleWrapCylinder& w = *b.wrap_cylinder;
+    const Transform X_FB = w.body == BodyId::Tibia ? ref.X_FT : w.body == BodyId::Patella ? ref.X_FP : Transform();
+    const WrapCylinder cylinder_F{X_FB * w.centre_B, X_FB.R() * w.axis_B, w.radius};
+    return calcCylinderWrap(ref.stationInFemur(b.path.front()), ref.stationInFemur(b.path.back()), cylinder_F).length;
+}
+
 Transform permuted() { return Transform(bushingFramePermutation(), Vec3(0)); }
 
 ElasticFoundationOptions tfOptions(const TfContactModel& tf, Side side) {
@@ -87,7 +96,7 @@ KneeModel::KneeModel(ModelDescription description)
         if (b.slack_length_m) {
             l0 = *b.slack_length_m;
         } else {
-            const double l_ref = ref.pathLength(b.path);
+            const double l_ref = referenceLength(ref, b);
             l0 = l_ref / (1.0 + *b.reference_strain);
         }
         slackLengths_.push_back(l0);
