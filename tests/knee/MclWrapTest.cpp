@@ -2,7 +2,7 @@
 // radius 19 mm after the DM model's Med_Lig_r ellipsoid, 19-20 mm coronal radii; centre at (0, -25, -16) mm in the
 // tibia frame, the project's assumption: it deflects the straight bundles by ~1.3 mm (central, posterior) to 3.4 mm
 // (anterior) at 0 deg, from their length excess 0.04-0.31 mm ~ h^2 / 37 mm). Slack
-// lengths from the wrapped reference length, the wrap engaged across 0-90 deg, and the free-tibia sweep's TF
+// lengths from the wrapped reference length, the wrap engaged at the reference pose, and the free-tibia sweep's TF
 // numbers against the straight MCL's, within a band set by how far the wrap turns the MCL's line of action.
 #include "KneeTestModels.h"
 
