@@ -32,7 +32,7 @@ ActivityResult sweep0To90(ModelDescription d) {
 ModelDescription meshModel(ModelDescription d) {
     d.pf_contact.model = PfContactModel::Model::Mesh;
     // The casting (button) mesh sets the elastic foundation's resolution: 192 divisions put the dome-on-plate
-    // force within 0.3 % of its closed form at these depths (tests/contact/PfMeshContactTest.cpp; 48: 6 %).
+    // force within 0.7 % of its closed form at 0.1-0.3 mm depth (tests/contact/PfMeshContactTest.cpp; 48: 6 %).
     if (d.patellar_button.builtin) d.patellar_button.builtin->divisions = 192;
     return d;
 }
