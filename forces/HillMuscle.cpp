@@ -92,6 +92,8 @@ void HillMuscle::setActivation(SimTK::State& state, double activation) const {
 }
 
 double HillMuscle::getActivation(const SimTK::State& state) const {
+    if (activation_law_ && options_.activation == HillMuscleOptions::Activation::Given)
+        return std::clamp(activation_law_->calcActivation(state, *this), 0.0, 1.0);
     if (options_.activation == HillMuscleOptions::Activation::Given) return getExcitation(state);
     return std::clamp(state.getZ(forces_.getMySubsystemIndex())[activation_index_], 0.0, 1.0);
 }
@@ -109,6 +111,10 @@ void HillMuscle::realizeAcceleration(const SimTK::State& state) const {
 }
 
 HillMuscleKinematics HillMuscle::calcKinematics(const SimTK::State& state, bool with_velocity) const {
+    return kinematicsAt(state, with_velocity, getActivation(state));
+}
+
+HillMuscleKinematics HillMuscle::kinematicsAt(const SimTK::State& state, bool with_velocity, double activation) const {
     HillMuscleKinematics k;
     k.path_length = path_.calcLength(matter_, state);
     if (with_velocity) k.lengthening_speed = path_.calcLengtheningSpeed(matter_, state);
@@ -120,7 +126,7 @@ HillMuscleKinematics HillMuscle::calcKinematics(const SimTK::State& state, bool 
     k.cos_pennation = k.fibre_length > 0 ? along / k.fibre_length : 1.0;
     k.fibre_velocity = k.lengthening_speed * k.cos_pennation;
     const double v_max = options_.max_contraction_velocity * optimal_fibre_length_ *
-                         maxVelocityScale(getActivation(state));
+                         maxVelocityScale(activation);
     k.normalized_fibre_velocity = k.fibre_velocity / v_max;
     return k;
 }
@@ -141,6 +147,10 @@ double HillMuscle::tensionFrom(const HillMuscleKinematics& k, double a) const {
 
 double HillMuscle::calcTension(const SimTK::State& state) const {
     return tensionFrom(calcKinematics(state), getActivation(state));
+}
+
+double HillMuscle::calcTensionAt(const SimTK::State& state, double activation) const {
+    return tensionFrom(kinematicsAt(state, true, activation), activation);
 }
 
 double HillMuscle::calcMomentArm(const SimTK::State& state, SimTK::MobilizedBodyIndex body,

@@ -9,6 +9,7 @@
 #include <Simbody.h>
 
 #include <array>
+#include <memory>
 #include <string>
 
 namespace trochlea {
@@ -48,6 +49,17 @@ struct HillMuscleKinematics {
     bool tendon_slack = false;
 };
 
+class HillMuscle;
+
+// An activation computed from the state (e.g. a tracking controller that is a continuous function of time, positions
+// and velocities), replacing the stored one of a muscle with given activation. In [0, 1]; Velocity stage. It must
+// not call the muscle's getActivation/calcTension/calcKinematics (use calcTensionAt, which takes the activation).
+class MuscleActivationLaw {
+public:
+    virtual ~MuscleActivationLaw() = default;
+    virtual double calcActivation(const SimTK::State& state, const HillMuscle& muscle) const = 0;
+};
+
 // The path is straight segments between its points: a description's wrap_surfaces are not used yet, and an
 // imported Millard2012 muscle gets Thelen's curves here (its parameters keep their meaning).
 class HillMuscle : public SimTK::Force::Custom::Implementation {
@@ -76,6 +88,8 @@ public:
     void setActivation(SimTK::State& state, double activation) const;
     double getActivation(const SimTK::State& state) const;  // clamped to [0, 1]
     double calcActivationRate(const SimTK::State& state) const;  // 1/s; 0 with given activation
+    // With given activation: a law replacing the stored activation (nullptr: the stored one again).
+    void setActivationLaw(std::shared_ptr<const MuscleActivationLaw> law) { activation_law_ = std::move(law); }
 
     // Velocity stage (Position stage with with_velocity = false: speeds are then 0).
     HillMuscleKinematics calcKinematics(const SimTK::State& state, bool with_velocity = true) const;
@@ -83,6 +97,7 @@ public:
     double calcPennationAngle(const SimTK::State& state) const;             // rad, Position stage
     double calcFibreVelocity(const SimTK::State& state) const { return calcKinematics(state).fibre_velocity; }
     double calcTension(const SimTK::State& state) const;                    // N along the tendon, Velocity stage
+    double calcTensionAt(const SimTK::State& state, double activation) const;  // the same at a given activation
 
     // Moment arm (m) for the mobility `u` of `body` by virtual work: the generalized force of a unit tension,
     // J^T f, which equals -dl_MT/dq for a coordinate with qdot = u (a Pin's angle, a Bushing's angles). Position.
@@ -104,6 +119,7 @@ public:
 
 private:
     double tensionFrom(const HillMuscleKinematics& k, double activation) const;
+    HillMuscleKinematics kinematicsAt(const SimTK::State& state, bool with_velocity, double activation) const;
 
     const SimTK::GeneralForceSubsystem& forces_;
     const SimTK::SimbodyMatterSubsystem& matter_;
@@ -112,6 +128,7 @@ private:
     double max_isometric_force_, optimal_fibre_length_, tendon_slack_length_, pennation_at_optimum_;
     double fibre_height_;  // l_opt sin(alpha_opt), m
     HillMuscleOptions options_;
+    std::shared_ptr<const MuscleActivationLaw> activation_law_;
     // Allocated in realizeTopology (topology information, not state values; Simbody's own idiom).
     mutable SimTK::DiscreteVariableIndex control_index_;
     mutable SimTK::ZIndex activation_index_;

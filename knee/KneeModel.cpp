@@ -253,6 +253,11 @@ std::vector<double> KneeModel::activations() const {
     return a;
 }
 
+void KneeModel::setMuscleActivationLaw(std::shared_ptr<const MuscleActivationLaw> law) {
+    for (const HillMuscle* m : muscles_) const_cast<HillMuscle*>(m)->setActivationLaw(law);  // owned, made here
+    state_.invalidateAllCacheAtOrAbove(Stage::Dynamics);
+}
+
 void KneeModel::setAnkleLoad(const Vec3& p_TA, const Vec3& p_FH, double magnitude_N) {
     ankleLoad_->setLine(p_TA, p_FH);
     ankleLoad_->setMagnitude(state_, magnitude_N);

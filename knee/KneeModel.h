@@ -104,6 +104,9 @@ public:
     // Activations in [0, 1], one per muscle (InputError for a wrong count or a value outside [0, 1]).
     void setActivations(const std::vector<double>& activations);
     std::vector<double> activations() const;
+    // A law computing every muscle's activation from the state (e.g. a continuous tracking controller) instead of
+    // the stored activations; nullptr restores them. Shared by all muscles (HillMuscle::setActivationLaw).
+    void setMuscleActivationLaw(std::shared_ptr<const MuscleActivationLaw> law);
     // The knee rig's ankle load on the tibia (AnkleLoad.h): zero until set. Points in m (ankle in the tibia frame,
     // hip in the femur frame), magnitude in N.
     void setAnkleLoad(const SimTK::Vec3& p_TA, const SimTK::Vec3& p_FH, double magnitude_N);
