@@ -15,17 +15,21 @@ namespace trochlea {
 
 namespace {
 
-// What the controller decided at its last update (recorded with each sample).
+// What the controller asks for at one state (recorded with each sample).
 struct ControlRecord {
     double target_rad = 0, command_N = 0, shortfall_N = 0;
     bool feasible = true;
+    std::vector<double> activations;  // one per muscle, in the knee's order
 };
 
-class SquatController {
+// The tracking controller as the muscles' activation law: a continuous function of time, flexion and flexion rate
+// (and, through the bundles' capacities, of the pose), evaluated wherever the integrator evaluates the forces.
+class SquatController : public MuscleActivationLaw {
 public:
     SquatController(const KneeModel& knee, const SquatSettings& rig, ExtensionProfile profile,
                     std::vector<double> grid, std::vector<double> staticForce)
-        : knee_(knee), kp_(rig.kp_N_per_rad), kd_(rig.kd_Ns_per_rad), profile_(profile), grid_(std::move(grid)), static_(std::move(staticForce)) {
+        : knee_(knee), kp_(rig.kp_N_per_rad), kd_(rig.kd_Ns_per_rad), profile_(profile), grid_(std::move(grid)),
+          static_(std::move(staticForce)) {
         for (const HillMuscle* m : knee.muscles()) weights_.push_back(m->maxIsometricForce() * m->optimalFibreLength());
     }
 
@@ -43,16 +47,47 @@ public:
         return (1 - w) * static_[i - 1] + w * static_[i];
     }
 
-    void update(SimTK::State& s) {
-        knee_.system().realize(s, SimTK::Stage::Velocity);
+    double calcActivation(const SimTK::State& s, const HillMuscle& muscle) const override {
+        const std::vector<const HillMuscle*>& ms = knee_.muscles();
+        const ControlRecord& r = evaluate(s);
+        for (std::size_t i = 0; i < ms.size(); ++i)
+            if (ms[i] == &muscle) return r.activations[i];
+        return 0;
+    }
+
+    // The control at a state (Velocity stage). A pure function of (t, q, u): memoized on exactly those values,
+    // since every muscle asks for its activation at each force evaluation.
+    const ControlRecord& evaluate(const SimTK::State& s) const {
+        if (memo_.valid && memo_.t == s.getTime() && sameVector(memo_.q, s.getQ()) && sameVector(memo_.u, s.getU()))
+            return memo_.record;
+        memo_.record = compute(s);
+        memo_.t = s.getTime();
+        memo_.q = s.getQ();
+        memo_.u = s.getU();
+        memo_.valid = true;
+        return memo_.record;
+    }
+
+private:
+    static bool sameVector(const SimTK::Vector& a, const SimTK::Vector& b) {
+        if (a.size() != b.size()) return false;
+        for (int i = 0; i < a.size(); ++i)
+            if (a[i] != b[i]) return false;
+        return true;
+    }
+
+    ControlRecord compute(const SimTK::State& s) const {
+        ControlRecord r;
         const auto& tibia = knee_.matter().getMobilizedBody(knee_.tibiaIndex());
         const double sign = knee_.tibiaFlexionSign();
         const double flexion = sign * tibia.getOneQ(s, 0), rate = sign * tibia.getOneU(s, 0);
         const double t = s.getTime();
-        last_.target_rad = profile_.flexion(t);
-        last_.command_N = std::max(0.0, staticForceAt(last_.target_rad) +
-                                            kp_ * (flexion - last_.target_rad) +
-                                            kd_ * (rate - profile_.rate(t)));
+        r.target_rad = profile_.flexion(t);
+        // The static force at the actual flexion (not the target's) cancels the load's growth with flexion, whose
+        // slope (about 2,500 N/rad at 30 deg and 25,000 N/rad at ten times the load) would otherwise subtract from Kp
+        // and, once larger, make the loop diverge: the loop's stiffness is then Kp at any load.
+        r.command_N = std::max(0.0, staticForceAt(flexion) + kp_ * (flexion - r.target_rad) +
+                                        kd_ * (rate - profile_.rate(t)));
         // Each bundle's active and passive tension at its current length and speed, projected on the quadriceps line.
         const SimTK::Vec3 u_Q = knee_.quadriceps().calcDirection_G(s);
         std::vector<double> capacity;
@@ -62,42 +97,45 @@ public:
             SimTK::Vec3 u = p[p.size() - 2] - p.back();  // the pull on the patella (insertion last)
             const double n = u.norm();
             const double c = n > 0 ? std::max(0.0, SimTK::dot(u / n, u_Q)) : 0.0;
-            m->setActivation(s, 1);
-            const double t1 = m->calcTension(s);
-            m->setActivation(s, 0);
-            const double t0 = m->calcTension(s);
-            capacity.push_back((t1 - t0) * c);
+            const double t0 = m->calcTensionAt(s, 0);
+            capacity.push_back((m->calcTensionAt(s, 1) - t0) * c);
             passive += t0 * c;
         }
-        const double needed = last_.command_N - passive;
-        std::vector<double> a(capacity.size(), 0.0);
-        last_.feasible = true;
-        last_.shortfall_N = 0;
+        const double needed = r.command_N - passive;
+        r.activations.assign(capacity.size(), 0.0);
         if (needed > 0) {
-            const MuscleSharingResult r = shareMoment(weights_, capacity, needed);
-            a = r.activations;
-            last_.feasible = r.feasible;
-            last_.shortfall_N = r.shortfall;
+            const MuscleSharingResult sh = shareMoment(weights_, capacity, needed);
+            for (std::size_t i = 0; i < capacity.size(); ++i) r.activations[i] = std::clamp(sh.activations[i], 0.0, 1.0);
+            r.feasible = sh.feasible;
+            r.shortfall_N = sh.shortfall;
         }
-        for (std::size_t i = 0; i < a.size(); ++i) knee_.muscles()[i]->setActivation(s, std::clamp(a[i], 0.0, 1.0));
-        if (!last_.feasible) ++infeasible_;
+        return r;
     }
 
-    const ControlRecord& last() const { return last_; }
-    int infeasibleUpdates() const { return infeasible_; }
-
-private:
     const KneeModel& knee_;
     double kp_, kd_;
     ExtensionProfile profile_;
     std::vector<double> grid_, static_, weights_;
-    ControlRecord last_;
-    int infeasible_ = 0;
+    struct Memo {
+        bool valid = false;
+        double t = 0;
+        SimTK::Vector q, u;
+        ControlRecord record;
+    };
+    mutable Memo memo_;
 };
 
 }  // namespace
 
-Squat::Squat(const ModelDescription& m) : Squat(m, SquatSettings{}) {}
+namespace {
+SquatSettings rigOf(const ModelDescription& m) {
+    SquatSettings s;
+    static_cast<SquatRig&>(s) = m.activity.squat;
+    return s;
+}
+}  // namespace
+
+Squat::Squat(const ModelDescription& m) : Squat(m, rigOf(m)) {}
 
 Squat::Squat(const ModelDescription& m, const SquatSettings& s) : squat_(s) {
     squat_.speed = m.activity.speed;
@@ -113,7 +151,6 @@ Squat::Squat(const ModelDescription& m, const SquatSettings& s) : squat_(s) {
     settings_.stop_on_lift_off = m.activity.stop_on_lift_off;
     settings_.integrator = m.activity.integrator;
     settings_.accuracy = m.activity.accuracy;
-    settings_.control_interval_s = squat_.control_interval_s;
 }
 
 ActivityResult Squat::run(KneeModel& knee) {
@@ -140,7 +177,7 @@ ActivityResult Squat::run(KneeModel& knee) {
             for (const HillMuscle* m : k.muscles()) total += m->calcTension(k.state());
         const double load = k.ankleLoad().getMagnitude(k.state());
         if (!controller) return std::vector<double>{nan, nan, nan, nan, load, total};
-        const ControlRecord& r = controller->last();
+        const ControlRecord& r = controller->evaluate(k.state());
         return std::vector<double>{units::toDeg(r.target_rad), r.command_N, r.feasible ? 1.0 : 0.0, r.shortfall_N,
                                    load, total};
     };
@@ -159,10 +196,12 @@ ActivityResult Squat::run(KneeModel& knee) {
                   units::toMm(squat_.ankle_T[2]), units::toMm(squat_.hip_F[0]), units::toMm(squat_.hip_F[1]),
                   units::toMm(squat_.hip_F[2]));
     result.table.addComment(buf);
-    std::snprintf(buf, sizeof buf, "controller every %.0f ms: quadriceps force = static force + %.0f N/rad x error + "
-                  "%.0f N s/rad x rate error, shared among %zu Hill bundles (Thelen 2003, rigid tendon) by min sum "
-                  "F_max l_opt a^2; integrator %s, accuracy %.0e", squat_.control_interval_s * 1e3,
-                  squat_.kp_N_per_rad, squat_.kd_Ns_per_rad, knee.muscles().size(),
+    const bool unity = !knee.muscles().empty() &&
+                       knee.muscles().front()->options().curves == HillMuscleOptions::Curves::Unity;
+    std::snprintf(buf, sizeof buf, "controller (continuous in time, flexion and rate): quadriceps force = static "
+                  "force at the flexion + %.0f N/rad x error + %.0f N s/rad x rate error, shared among %zu Hill "
+                  "bundles (%s, rigid tendon) by min sum F_max l_opt a^2; integrator %s, accuracy %.0e", squat_.kp_N_per_rad,
+                  squat_.kd_Ns_per_rad, knee.muscles().size(), unity ? "Kebbach's f_L f_V = 1" : "Thelen 2003",
                   settings_.integrator.c_str(), settings_.accuracy);
     result.table.addComment(buf);
     result.table.addComment("*_BW: force / body weight; muscle *_force_N along the tendon; quadriceps_force_N is the "
@@ -170,6 +209,7 @@ ActivityResult Squat::run(KneeModel& knee) {
                             "quadriceps_command_N)");
 
     auto restore = [&] {
+        knee.setMuscleActivationLaw(nullptr);
         knee.setAnkleLoad(squat_.ankle_T, squat_.hip_F, 0);
         knee.enableMuscles(false);
         knee.setGravity(d.gravity_F);
@@ -206,18 +246,41 @@ ActivityResult Squat::run(KneeModel& knee) {
     knee.setQuadricepsForce(0);
     knee.enableMuscles(true);
     controller = std::make_shared<SquatController>(knee, squat_, profile_, grid, force);
+    knee.setMuscleActivationLaw(controller);
+    // The muscles' resultant does not lie exactly on the single line: re-solve the 11 free coordinates with the
+    // muscles pulling (flexion held), so that the run starts at rest in equilibrium and does not set the lightly
+    // damped patellar modes ringing (kHz, which the integrator would have to follow).
+    knee.state().setTime(0);
+    {
+        KneeEquilibriumSolver handOver(knee, false);
+        const KneeEquilibriumReport r = handOver.solve(knee.tibiaQ(), knee.patellaQ(), 0);
+        std::snprintf(buf, sizeof buf, "start with the muscles: equilibrium of the 11 free coordinates %s (residual "
+                      "%.2e N, %.2e N m, %d iterations)", r.eq.converged ? "converged" : "NOT converged",
+                      r.eq.residual_force_N, r.eq.residual_moment_Nm, r.eq.iterations);
+        result.table.addComment(buf);
+        if (!r.eq.converged) {  // start from the single line's equilibrium instead (the muscles then settle)
+            knee.setState(startState);
+            knee.setQuadricepsForce(0);
+            knee.enableMuscles(true);
+        }
+        knee.state().setTime(0);
+    }
     DynamicRunSettings settings = settings_;
     settings.time_limit_passed = [this] { return deadlinePassed(); };
-    settings.control = [controller](SimTK::State& s) { controller->update(s); };
     integrateAndRecord(knee, recorder, settings, start.eq, result);
+    knee.setMuscleActivationLaw(nullptr);
 
     const int it = result.table.columnIndex("time_s"), ifl = result.table.columnIndex("flexion_deg");
+    const int ifs = result.table.columnIndex("sharing_feasible");
     double worst = 0;
-    for (const auto& row : result.table.rows())
+    int infeasible = 0;
+    for (const auto& row : result.table.rows()) {
         worst = std::max(worst, std::abs(row[ifl] - units::toDeg(profile_.flexion(row[it]))));
+        if (row[ifs] == 0.0) ++infeasible;
+    }
     std::snprintf(buf, sizeof buf, "tracking: largest |flexion - target| over the samples %.3f deg; sharing "
-                  "infeasible (bundles at full activation, force short) at %d of the controller's updates",
-                  worst, controller->infeasibleUpdates());
+                  "infeasible (bundles at full activation, force short) at %d of %zu samples",
+                  worst, infeasible, result.table.rows().size());
     result.table.addComment(buf);
     knee.setQuadricepsForce(d.quadriceps.force_N);
     restore();

@@ -3,8 +3,9 @@
 // principle, hip and ankle both pinned so the load line passes through both centres), gravity off (the rig's load
 // dominates; the segments' weights are left out), and the quadriceps as the model's Hill-type muscle bundles.
 // Flexion follows 0 -> 90 -> 0 deg (ExtensionProfile) from the static equilibrium at the start.
-// Controller (computed-muscle-control style, updated every control_interval_s and held): the quadriceps force needed,
-//   F = F_static(target) + Kp (flexion - target) + Kd (flexion rate - target rate),
+// Controller (computed-muscle-control style, a continuous function of time, flexion and its rate that gives the
+// muscles' activations wherever the integrator evaluates forces): the quadriceps force needed,
+//   F = F_static(flexion) + Kp (flexion - target) + Kd (flexion rate - target rate),
 // with F_static the single-line quadriceps force of the static equilibrium on a 1 deg grid, is shared among the
 // bundles by Kebbach's min sum V_i a_i^2 (V_i = F_max,i l_opt,i: volume at a common specific tension) subject to
 // sum D_i a_i = F - sum P_i, where D_i = (T_i(a=1) - T_i(a=0)) cos(theta_i) is bundle i's active tension at the
@@ -21,23 +22,23 @@
 
 namespace trochlea {
 
-struct SquatSettings {
-    double body_weight_N = 75 * 9.81;                 // 75 kg
-    double share = 0.5;                               // of body weight on this leg (two-legged squat)
-    SimTK::Vec3 ankle_T{0, -0.380, 0};                // ankle centre in the tibia frame, m (400 mm below the TEA)
-    SimTK::Vec3 hip_F{0, 0.440, 0};                   // hip centre in the femur frame, m (440 mm above the TEA)
+// The rig and controller (SquatRig: body weight, share, ankle and hip points, gains; see there and the comment on
+// the derivative gain below) and the motion.
+// Derivative gain: low on purpose. The tibia's flexion rate carries the mechanism's kHz vibration (patella on its
+// contact, tibia on the insert), and a derivative gain fed back into the quadriceps' pull on the patella acts as a
+// stiff damper on it: at Kd 100 N s/rad the explicit integrator's steps fell to ~0.06 ms (17,300 steps per
+// simulated second, 0 -> 5 -> 0 deg), at 0-60 N s/rad they stay ~0.3 ms (3,000-3,100 per second) with tracking
+// within 0.12 deg; the knee's own damping (contact, ligaments) steadies the loop.
+struct SquatSettings : SquatRig {
     double from = 0, to = SimTK::convertDegreesToRadians(90.0);
     double speed = SimTK::convertDegreesToRadians(20.0);  // rad/s
-    double kp_N_per_rad = 10000;     // controller gains on the flexion error and its rate
-    double kd_Ns_per_rad = 100;
-    double control_interval_s = 0.005;
     double ankleLoad_N() const { return body_weight_N * share; }
 };
 
 class Squat : public Activity {
 public:
     // From the model: speed (activity.speed), range (activity.flexion_deg when given for squat), sampling,
-    // integrator, accuracy; the rig's load and geometry are SquatSettings' defaults.
+    // integrator, accuracy, and the rig (activity.squat). The second form takes the rig from `settings` instead.
     explicit Squat(const ModelDescription& model);
     Squat(const ModelDescription& model, const SquatSettings& settings);
     std::string name() const override { return "squat"; }
