@@ -1,6 +1,7 @@
 // Knee benchmarks on the built-in knee: one PF contact evaluation, one residual (Simbody realize + all forces),
 // one equilibrium solve (a 1-degree continuation step and a cold start), and the whole 0-120 degree sweep; with the
-// free tibia: one 12-unknown equilibrium solve (a 1-degree continuation step) and the whole seated extension.
+// free tibia: one 12-unknown equilibrium solve (a 1-degree continuation step), the whole seated extension and the
+// whole squat.
 #include "contact/SphereMeshQuery.h"
 #include "engine/ModelFile.h"
 #include "engine/Units.h"
@@ -10,6 +11,7 @@
 #include "knee/PatellaEquilibrium.h"
 #include "knee/QuasiStaticSweep.h"
 #include "knee/SeatedExtension.h"
+#include "knee/Squat.h"
 
 #include <benchmark/benchmark.h>
 
@@ -166,6 +168,20 @@ void BM_SeatedExtensionCycle(benchmark::State& st) {
     }
 }
 BENCHMARK(BM_SeatedExtensionCycle)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+
+// The whole squat 0 -> 90 -> 0 deg at 20 deg/s in the knee rig (issue 5's target: <= 2 s on one core): the starting
+// equilibrium, the static force table (1 deg grid), the hand-over to the muscles and the integration (9.5 s).
+void BM_SquatCycle(benchmark::State& st) {
+    const ModelDescription d = defaultModel();
+    for (auto _ : st) {
+        KneeModel knee(d);
+        Squat act(d);
+        const ActivityResult r = act.run(knee);
+        if (!r.ok) st.SkipWithError(r.failure.c_str());
+        st.counters["rows"] = double(r.table.rows().size());
+    }
+}
+BENCHMARK(BM_SquatCycle)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 
 }  // namespace
 

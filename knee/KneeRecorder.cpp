@@ -75,7 +75,8 @@ KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, KneeRecorderOpti
         columns_.push_back(c);
     if (options_.muscles)
         for (const HillMuscle* m : knee.muscles())
-            for (const char* c : {"_activation", "_fibre_length_mm", "_force_N"}) columns_.push_back(m->name() + c);
+            for (const char* c : {"_activation", "_fibre_length_mm", "_force_N", "_moment_arm_mm"})
+                columns_.push_back(m->name() + c);
     if (options_.body_weight_N > 0) {
         columns_.push_back("pf_contact_total_BW");
         if (tf_) columns_.push_back("tf_contact_total_BW");
@@ -112,6 +113,10 @@ CsvTable KneeRecorder::makeTable(const std::string& activity) const {
                      "lateral by the sign of z in the tibia frame; tf_*_cop_x/z: centres of pressure in the tibia "
                      "frame");
     if (dynamic_) t.addComment("time_s: simulated time from the starting equilibrium; eq_* columns: the start's");
+    if (options_.muscles)
+        t.addComment("<muscle>_moment_arm_mm: moment about the knee's flexion axis (femoral Z through the tibial "
+                     "path's axis point) of the bundle's pull on the patella per unit tension (r x f), extension "
+                     "positive; <muscle>_force_N along the tendon");
     return t;
 }
 
@@ -181,8 +186,11 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
                                eq.converged ? 1.0 : 0.0});
     if (options_.muscles) {
         const bool on = knee.musclesEnabled();
+        const Vec3 extension_G = -knee.tibiaFlexionSign() * Vec3(0, 0, 1);  // femur = ground
         for (const HillMuscle* m : knee.muscles())
-            row.insert(row.end(), {m->getActivation(s), toMm(m->calcFibreLength(s)), on ? m->calcTension(s) : 0.0});
+            row.insert(row.end(), {m->getActivation(s), toMm(m->calcFibreLength(s)), on ? m->calcTension(s) : 0.0,
+                                   toMm(m->calcMomentArmAboutAxis(s, knee.patellaIndex(), d.tibia_path.p_F_axis,
+                                                                  extension_G))});
     }
     if (options_.body_weight_N > 0) {
         row.push_back(pf.total_N / options_.body_weight_N);

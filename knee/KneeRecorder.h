@@ -15,7 +15,9 @@ namespace trochlea {
 
 // Optional columns of a recorder (the defaults add none).
 struct KneeRecorderOptions {
-    bool muscles = false;  // per muscle: <name>_activation, <name>_fibre_length_mm, <name>_force_N (along the tendon)
+    // per muscle: <name>_activation, <name>_fibre_length_mm, <name>_force_N (along the tendon), <name>_moment_arm_mm
+    // (of its pull on the patella about the knee's flexion axis, extension positive)
+    bool muscles = false;
     double body_weight_N = 0;  // > 0: pf_contact_total_BW and (with TF contact) tf_contact_total_BW
     // Columns an activity adds at the end of each row, and the function giving their values at the working state.
     std::vector<std::string> extra_columns;

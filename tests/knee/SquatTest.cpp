@@ -4,6 +4,7 @@
 #include "forces/HillMuscle.h"
 #include "knee/KneeEquilibrium.h"
 #include "knee/KneeModel.h"
+#include "knee/KneeRecorder.h"
 #include "knee/Squat.h"
 #include "KneeTestModels.h"
 
@@ -85,7 +86,7 @@ TEST(Squat, QuadricepsMomentBalancesTheAnkleLoadAtStaticEquilibrium) {
     }
 }
 
-// The squat follows 0 -> 90 -> 0 deg within 3 deg over the whole cycle (every sample) at 45 deg/s, with the muscles
+// The squat follows 0 -> 90 -> 0 deg within 1 deg over the whole cycle (every sample) at 45 deg/s, with the muscles
 // carrying the load (their summed tension above 1000 N at the deepest sample) and every sharing feasible.
 TEST(Squat, TracksZeroToNinetyAndBack) {
     ModelDescription d = test::defaultModel();
@@ -110,8 +111,8 @@ TEST(Squat, TracksZeroToNinetyAndBack) {
     }
     std::printf("largest tracking error %.3f deg, deepest %.2f deg, muscle tension there %.0f N\n", worst, deepest,
                 muscleAtDeepest);
-    EXPECT_LT(worst, 3.0);
-    EXPECT_GT(deepest, 87.0);
+    EXPECT_LT(worst, 1.0);
+    EXPECT_GT(deepest, 89.0);
     EXPECT_GT(muscleAtDeepest, 1000.0);
 }
 
@@ -149,4 +150,71 @@ TEST(Squat, ReportsInfeasibleSharingWhenTheLoadIsHuge) {
     EXPECT_GT(command[first], 10000.0);
     for (const HillMuscle* m : knee.muscles())
         EXPECT_EQ(r.table.column(m->name() + "_activation")[first], 1.0) << m->name();
+}
+
+// Each bundle's recorded moment arm about the knee's flexion axis (r x f of a unit pull on the patella, extension
+// positive, mm) equals -dL/dtheta, the shortening of its path when the patella alone is turned rigidly by theta
+// about that axis in the extension sense (virtual work; central differences, h = 1e-6 rad), at a general pose.
+TEST(Squat, RecordedMomentArmsAreMinusDLengthDTheta) {
+    ModelDescription d = test::defaultModel();
+    KneeModel knee(d);
+    knee.setTibiaPose([&] { TibiaPose p = knee.tibiaPose(); p.flexion = units::deg(40); return p; }());
+    knee.setPatellaQ(knee.patellaQ() + SimTK::Vec6(-0.5, 0.05, 0.08, 0.004, -0.02, 0.003));
+    knee.enableMuscles(true);
+    KneeRecorderOptions ro;
+    ro.muscles = true;
+    const KneeRecorder rec(knee, true, ro);
+    EquilibriumReport none;
+    none.iterations = -1;
+    const std::vector<double> row = rec.sample(knee, none);
+
+    const SimTK::Vec3 c = d.tibia_path.p_F_axis;
+    const SimTK::UnitVec3 extension(-knee.tibiaFlexionSign() * SimTK::Vec3(0, 0, 1));
+    const SimTK::MobilizedBody& patella = knee.matter().getMobilizedBody(knee.patellaIndex());
+    const SimTK::State s0 = knee.state();
+    auto lengthsTurnedBy = [&](double theta) {
+        SimTK::State s = s0;
+        knee.system().realize(s, SimTK::Stage::Position);
+        const SimTK::Rotation R(theta, extension);
+        const SimTK::Transform X_GB = SimTK::Transform(R, c - R * c) * patella.getBodyTransform(s);
+        const SimTK::Transform X_GF = patella.getParentMobilizedBody().getBodyTransform(s) * patella.getInboardFrame(s);
+        patella.setQToFitTransform(s, ~X_GF * X_GB * patella.getOutboardFrame(s));
+        knee.system().realize(s, SimTK::Stage::Position);
+        EXPECT_NEAR((patella.getBodyTransform(s).p() - X_GB.p()).norm(), 0.0, 1e-12);
+        std::vector<double> l;
+        for (const HillMuscle* m : knee.muscles()) l.push_back(m->path().calcLength(knee.matter(), s));
+        return l;
+    };
+    const double h = 1e-6;
+    const std::vector<double> plus = lengthsTurnedBy(h), minus = lengthsTurnedBy(-h);
+    ASSERT_FALSE(knee.muscles().empty());
+    for (std::size_t i = 0; i < knee.muscles().size(); ++i) {
+        const std::string& name = knee.muscles()[i]->name();
+        const double recorded_m = rec.value(row, name + "_moment_arm_mm") * 1e-3;
+        const double fd_m = -(plus[i] - minus[i]) / (2 * h);
+        std::printf("%s: moment arm %.4f mm (recorded), %.4f mm (-dL/dtheta)\n", name.c_str(), recorded_m * 1e3,
+                    fd_m * 1e3);
+        EXPECT_GT(std::abs(fd_m), 1e-3) << name << ": a quadriceps bundle has a moment arm of millimetres";
+        EXPECT_NEAR(recorded_m, fd_m, 1e-8) << name;  // 0.01 micrometre
+    }
+}
+
+// The model's activity.squat rig (body weight, share, points, gains) reaches the activity.
+TEST(Squat, TakesItsRigFromTheModel) {
+    ModelDescription d = test::defaultModel();
+    d.activity.squat.body_weight_N = 800;
+    d.activity.squat.share = 0.25;
+    d.activity.squat.ankle_T = SimTK::Vec3(0.01, -0.4, 0.005);
+    d.activity.squat.hip_F = SimTK::Vec3(-0.02, 0.45, 0);
+    d.activity.squat.kp_N_per_rad = 5000;
+    d.activity.squat.kd_Ns_per_rad = 10;
+    const Squat squat(d);
+    const SquatSettings& s = squat.settings();
+    EXPECT_EQ(s.body_weight_N, 800);
+    EXPECT_EQ(s.share, 0.25);
+    EXPECT_EQ(s.ankleLoad_N(), 200);
+    EXPECT_EQ(s.ankle_T, d.activity.squat.ankle_T);
+    EXPECT_EQ(s.hip_F, d.activity.squat.hip_F);
+    EXPECT_EQ(s.kp_N_per_rad, 5000);
+    EXPECT_EQ(s.kd_Ns_per_rad, 10);
 }
