@@ -288,6 +288,19 @@ struct SweepActivity {
 // The model's activity section: which activity `run` performs by default and its parameters. A dynamic activity
 // uses `sweep`'s from/to as its flexion range when `type` names it and range_given (the file's section or the
 // command line), else its own default range (passive flexion 0 -> 120 deg, seated extension 80 -> 10 -> 80 deg).
+// The knee rig of the squat (knee/Squat.h; the file's activity.squat): body weight, the share of it at this leg's
+// ankle, the ankle centre (tibia frame) and hip centre (femur frame) whose line carries the ankle load, and the
+// tracking controller's gains on the flexion error and its rate. SI (N, m, N/rad, N s/rad).
+struct SquatRig {
+    static constexpr double kStandardGravity = 9.81;  // m/s^2: body weight = mass x this
+    double body_weight_N = 75 * kStandardGravity;
+    double share = 0.5;                  // two-legged squat
+    Vec3 ankle_T{0, -0.380, 0};          // 380 mm below the tibial origin
+    Vec3 hip_F{0, 0.440, 0};             // 440 mm above the femoral origin
+    double kp_N_per_rad = 10000;
+    double kd_Ns_per_rad = 30;           // low on purpose: knee/Squat.h says why
+};
+
 struct ActivitySettings {
     std::string type = "sweep";          // sweep, passive-flexion, seated-extension
     bool range_given = false;            // sweep's range was set for `type` (file or command line)
@@ -297,6 +310,7 @@ struct ActivitySettings {
     bool stop_on_lift_off = true;        // dynamic activities: a condyle lifting off stops the run
     std::string integrator = "semi-explicit-euler2";  // dynamic activities: semi-explicit-euler2, cpodes, rk-merson
     double accuracy = 1e-3;              // dynamic activities: the integrator's relative accuracy
+    SquatRig squat;                      // the squat's rig and controller
 };
 
 struct ModelDescription {

@@ -212,6 +212,23 @@ void parseActivity(YamlMap activity, ModelDescription& model) {
     if (auto v = activity.find("stop_on_lift_off")) a.stop_on_lift_off = v->boolean();
     if (auto v = activity.find("integrator")) a.integrator = v->choice({"semi-explicit-euler2", "cpodes", "rk-merson"});
     a.accuracy = activity.number("accuracy", "", NumberRange::inRange(1e-8, 0.1), a.accuracy);
+    if (auto sq = activity.optionalMap("squat")) {
+        SquatRig& r = a.squat;
+        const double g = SquatRig::kStandardGravity;
+        r.body_weight_N = g * sq->number("body_weight_kg", "kg", NumberRange::positive(), r.body_weight_N / g);
+        if (auto v = sq->find("share")) {
+            r.share = v->number("", NumberRange::positive());
+            if (r.share > 1) v->fail("expected a number in (0, 1] (the fraction of body weight on this leg), got " +
+                                     v->found());
+        }
+        r.ankle_T = sq->vec3("ankle_mm", "mm", r.ankle_T * units::kMToMm) * units::kMmToM;
+        r.hip_F = sq->vec3("hip_mm", "mm", r.hip_F * units::kMToMm) * units::kMmToM;
+        r.kp_N_per_rad = units::toDeg(1.0) *  // N/deg in the file
+                         sq->number("kp_N_per_deg", "N/deg", NumberRange::positive(), units::deg(r.kp_N_per_rad));
+        r.kd_Ns_per_rad = units::toDeg(1.0) *
+                          sq->number("kd_N_s_per_deg", "N s/deg", NumberRange::nonNegative(), units::deg(r.kd_Ns_per_rad));
+        sq->finish();
+    }
     activity.finish();
 }
 

@@ -30,7 +30,16 @@ public:
                     std::vector<double> grid, std::vector<double> staticForce)
         : knee_(knee), kp_(rig.kp_N_per_rad), kd_(rig.kd_Ns_per_rad), profile_(profile), grid_(std::move(grid)),
           static_(std::move(staticForce)) {
-        for (const HillMuscle* m : knee.muscles()) weights_.push_back(m->maxIsometricForce() * m->optimalFibreLength());
+        for (const HillMuscle* m : knee.muscles()) {
+            weights_.push_back(m->maxIsometricForce() * m->optimalFibreLength());
+            onPatella_.push_back(pullsOnPatella(knee, *m));
+        }
+    }
+
+    // The quadriceps bundles are the muscles ending on the patella; the others (e.g. an imported model's hamstrings
+    // or gastrocnemius) stay at activation 0.
+    static bool pullsOnPatella(const KneeModel& knee, const HillMuscle& m) {
+        return !m.path().stations().empty() && m.path().stations().back().first == knee.patellaIndex();
     }
 
     double staticForceAt(double flexion) const {  // grid_ ascending
@@ -92,7 +101,12 @@ private:
         const SimTK::Vec3 u_Q = knee_.quadriceps().calcDirection_G(s);
         std::vector<double> capacity;
         double passive = 0;
-        for (const HillMuscle* m : knee_.muscles()) {
+        for (std::size_t i = 0; i < knee_.muscles().size(); ++i) {
+            const HillMuscle* m = knee_.muscles()[i];
+            if (!onPatella_[i]) {
+                capacity.push_back(0);
+                continue;
+            }
             const std::vector<SimTK::Vec3> p = m->path().calcPoints_G(knee_.matter(), s);
             SimTK::Vec3 u = p[p.size() - 2] - p.back();  // the pull on the patella (insertion last)
             const double n = u.norm();
@@ -116,6 +130,7 @@ private:
     double kp_, kd_;
     ExtensionProfile profile_;
     std::vector<double> grid_, static_, weights_;
+    std::vector<bool> onPatella_;
     struct Memo {
         bool valid = false;
         double t = 0;
@@ -158,8 +173,10 @@ ActivityResult Squat::run(KneeModel& knee) {
     if (!knee.tfContact())
         throw InputError(d.source_file, 0, "tf_contact",
                          "the squat needs tibiofemoral contact (a tf_contact section or an OpenSim contact pair)");
-    if (knee.muscles().empty())
-        throw InputError(d.source_file, 0, "muscles", "the squat needs the quadriceps as muscles (a muscles section)");
+    if (std::none_of(knee.muscles().begin(), knee.muscles().end(),
+                     [&](const HillMuscle* m) { return SquatController::pullsOnPatella(knee, *m); }))
+        throw InputError(d.source_file, 0, "muscles",
+                         "the squat needs the quadriceps as muscles ending on the patella (a muscles section)");
     if (!(squat_.body_weight_N > 0 && squat_.share > 0 && std::isfinite(squat_.ankleLoad_N())))
         throw InputError("squat: body weight and share must be positive and finite");
 
@@ -200,8 +217,13 @@ ActivityResult Squat::run(KneeModel& knee) {
                        knee.muscles().front()->options().curves == HillMuscleOptions::Curves::Unity;
     std::snprintf(buf, sizeof buf, "controller (continuous in time, flexion and rate): quadriceps force = static "
                   "force at the flexion + %.0f N/rad x error + %.0f N s/rad x rate error, shared among %zu Hill "
-                  "bundles (%s, rigid tendon) by min sum F_max l_opt a^2; integrator %s, accuracy %.0e", squat_.kp_N_per_rad,
-                  squat_.kd_Ns_per_rad, knee.muscles().size(), unity ? "Kebbach's f_L f_V = 1" : "Thelen 2003",
+                  "bundles ending on the patella (%s, rigid tendon) by min sum F_max l_opt a^2; integrator %s, "
+                  "accuracy %.0e", squat_.kp_N_per_rad,
+                  squat_.kd_Ns_per_rad,
+                  static_cast<std::size_t>(std::count_if(knee.muscles().begin(), knee.muscles().end(),
+                                                         [&](const HillMuscle* m) {
+                                                             return SquatController::pullsOnPatella(knee, *m);
+                                                         })), unity ? "Kebbach's f_L f_V = 1" : "Thelen 2003",
                   settings_.integrator.c_str(), settings_.accuracy);
     result.table.addComment(buf);
     result.table.addComment("*_BW: force / body weight; muscle *_force_N along the tendon; quadriceps_force_N is the "
