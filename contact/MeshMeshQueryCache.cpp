@@ -236,21 +236,32 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     blk.entries.clear();
     const TargetBvh& bvh = cache.bvh;
     const double reach = cache.margin + kSlack;
-    // The target leaves near the block's segments (their bounds in T, grown by the reach), gathered once.
+    // The block's segments' bounds in T: a block with no target leaf near them has no candidates at all.
     Vec3 hullLo, hullHi;
     movedBox(X_TC, cache.hullLo_C[b], cache.hullHi_C[b], hullLo, hullHi);
-    bvh.leavesNear(hullLo, hullHi, reach + kSlack, cache.leafScratch);
+    const bool anyNear = bvh.anyLeafOverlaps(hullLo, hullHi, reach + kSlack);
     const RigidMap map_TC(X_TC);
     for (int i = begin; i < end; ++i) {
         blk.start[i - begin] = static_cast<int>(blk.entries.size());
         const int t = cd.order[i];
-        if (cd.normal_M[t] == Vec3(0) || cache.leafScratch.empty()) continue;
+        if (cd.normal_M[t] == Vec3(0) || !anyNear) continue;
         const Vec3 o = map_TC.apply(cd.centre_M[t]), dir = -map_TC.rotate(cd.normal_M[t]);
         const Segment seg(o, dir, cache.lo, cache.hi);
         const auto first = blk.entries.size();
-        for (int leaf : cache.leafScratch) {
-            const TargetBvh::Node& node = bvh.nodes[leaf];
+        // Descend the BVH along the segment: a node's box contains its children's, so a grown box the segment
+        // misses (the same slab test, monotone in the bounds) prunes exactly the leaves a flat scan would skip.
+        int stack[64];
+        int top = 0;
+        stack[top++] = 0;
+        while (top > 0) {
+            const int ni = stack[--top];
+            const TargetBvh::Node& node = bvh.nodes[ni];
             if (!segmentMeetsBox(seg, node.lo, node.hi, reach + kSlack)) continue;
+            if (node.count == 0) {
+                stack[top++] = node.right;
+                stack[top++] = ni + 1;
+                continue;
+            }
             for (int j = node.first; j < node.first + node.count; ++j) {
                 const int k = bvh.order[j];
                 const RayTargetTriangle& T = bvh.tri[k];
