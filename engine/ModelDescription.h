@@ -295,7 +295,8 @@ struct ActivitySettings {
     double speed = SimTK::convertDegreesToRadians(20.0);  // dynamic activities: flexion speed, rad/s
     double sample_interval = 0.01;       // dynamic activities: output sampling, s
     bool stop_on_lift_off = true;        // dynamic activities: a condyle lifting off stops the run
-    std::string integrator = "semi-explicit-euler2";  // dynamic activities: semi-explicit-euler2, cpodes, rk-merson
+    std::string integrator = "semi-explicit-euler2";  // dynamic activities: semi-explicit-euler2, bdf2, cpodes, rk-merson
+    bool integrator_given = false;       // set by the file: else the seated extension uses its own default (bdf2)
     double accuracy = 1e-3;              // dynamic activities: the integrator's relative accuracy
 };
 

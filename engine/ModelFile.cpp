@@ -210,7 +210,10 @@ void parseActivity(YamlMap activity, ModelDescription& model) {
     a.speed = deg(activity.number("speed_deg_per_s", "deg/s", NumberRange::positive(), units::toDeg(a.speed)));
     a.sample_interval = activity.number("sample_interval_s", "s", NumberRange::positive(), a.sample_interval);
     if (auto v = activity.find("stop_on_lift_off")) a.stop_on_lift_off = v->boolean();
-    if (auto v = activity.find("integrator")) a.integrator = v->choice({"semi-explicit-euler2", "cpodes", "rk-merson"});
+    if (auto v = activity.find("integrator")) {
+        a.integrator = v->choice({"semi-explicit-euler2", "bdf2", "cpodes", "rk-merson"});
+        a.integrator_given = true;
+    }
     a.accuracy = activity.number("accuracy", "", NumberRange::inRange(1e-8, 0.1), a.accuracy);
     activity.finish();
 }

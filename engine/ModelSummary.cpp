@@ -275,7 +275,8 @@ std::string summarizeModel(const ModelDescription& m) {
         out << " in steps of " << degOf(s.flexion_step) << ", tibia " << (a.tibia_free ? "free" : "prescribed");
     else
         out << " at " << num(toDeg(a.speed)) << " deg/s, sampled every " << num(a.sample_interval) << " s, "
-            << a.integrator << " at accuracy " << num(a.accuracy);
+            << (a.integrator_given || a.type != "seated-extension" ? a.integrator : std::string("bdf2"))
+            << " at accuracy " << num(a.accuracy);
     out << "\n";
     importNotes(out, m.import_notes);
     return out.str();

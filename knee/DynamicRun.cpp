@@ -66,8 +66,11 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
     SimTK::State start = knee.state();
     start.setTime(0);
     std::unique_ptr<SimTK::Integrator> owned;
-    if (settings.integrator == "cpodes")
-        owned = std::make_unique<SimTK::CPodesIntegrator>(knee.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+    if (settings.integrator == "cpodes" || settings.integrator == "bdf2") {
+        auto bdf = std::make_unique<SimTK::CPodesIntegrator>(knee.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+        if (settings.integrator == "bdf2") bdf->setOrderLimit(2);  // A-stable orders only (see the header)
+        owned = std::move(bdf);
+    }
     else if (settings.integrator == "rk-merson")
         owned = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(knee.system());
     else

@@ -2,14 +2,23 @@
 // integrator's steps, and the faults that stop a run (DESIGN.md section 7; issue 4 part 5). SI units.
 //
 // Integrators (Simbody, error-controlled, chosen by ActivitySettings::integrator):
-// - semi-explicit-euler2 (default): Simbody's SemiExplicitEuler2, first-order semi-explicit (symplectic) Euler
-//   with a second-order error estimate. The stiff part is the patella (0.035 kg) on its Hertz contact (about
-//   1e6 N/m: modes near 1 kHz) and the tibia on the elastic foundation; on the faceted meshes the contact forces
-//   have kinks (a ray crossing a target edge) that keep every method's steps near 0.2-0.4 ms, and there the
-//   cheap steps of this method won: on the built-in knee's passive flexion 0-30 deg (1 s) it used 6300 force
-//   evaluations at accuracy 1e-2 against 15100 for CPodes BDF at 1e-4 and 14800 for Runge-Kutta-Merson at 1e-3,
-//   with PF forces within 0.15 N (0.4 %) of CPodes at 1e-4.
-// - cpodes: variable-order BDF with Newton iterations (implicit); rk-merson: explicit 4th/5th order.
+// - semi-explicit-euler2: Simbody's SemiExplicitEuler2, first-order semi-explicit (symplectic) Euler with a
+//   second-order error estimate. The stiff part is the patella (0.035 kg) on its Hertz contact (about 1e6 N/m:
+//   modes near 1 kHz) and the tibia on the elastic foundation; an explicit method's steps stay at its stability
+//   limit there (~0.3 ms, whatever the accuracy: the seated extension took 59,800 force evaluations at 1e-3 and
+//   60,800 at 1e-2; with the patella's mass and inertia ten times larger, as an experiment, 21,100). On the
+//   built-in knee's passive flexion 0-30 deg (1 s) it used 6300 force evaluations at accuracy 1e-2 against 15100
+//   for CPodes BDF at 1e-4 and 14800 for Runge-Kutta-Merson at 1e-3, with PF forces within 0.15 N (0.4 %) of CPodes
+//   at 1e-4. The default of passive flexion and the squat.
+// - bdf2: CPodes BDF with Newton iterations (implicit, so the patella's stiff mode does not limit the step), its
+//   order limited to 2. BDF orders 3-5 are not A-stable: the lightly damped contact modes (eigenvalues near the
+//   imaginary axis) lie in their unstable regions, and full-order CPodes had to keep steps near 0.1 ms (116,200
+//   force evaluations for the seated extension at 1e-3, 147,500 at 1e-2). Orders 1-2 are A-stable. Seated
+//   extension, built-in knee, accuracy 1e-3: 4700 steps, 11,500 force evaluations (1e-2: 720 steps, 5000); PF
+//   force within 0.31 N (0.2 % of its 157 N peak), flexion within 0.009 deg and patellar tilt within 0.04 deg of
+//   full-order CPodes at 1e-5 (SemiExplicitEuler2 at 1e-3: 0.59 N, 0.0005 deg, 0.006 deg). The seated
+//   extension's default.
+// - cpodes: the same BDF at its full order (5); rk-merson: explicit 4th/5th order.
 // Constraint tolerance 1e-6.
 #pragma once
 

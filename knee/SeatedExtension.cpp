@@ -106,7 +106,7 @@ SeatedExtension::SeatedExtension(const ModelDescription& m) {
     settings_.duration_s = profile_.duration();
     settings_.sample_interval_s = m.activity.sample_interval;
     settings_.stop_on_lift_off = m.activity.stop_on_lift_off;
-    settings_.integrator = m.activity.integrator;
+    settings_.integrator = m.activity.integrator_given ? m.activity.integrator : kDefaultIntegrator;
     settings_.accuracy = m.activity.accuracy;
 }
 
@@ -130,18 +130,35 @@ ActivityResult SeatedExtension::run(KneeModel& knee) {
                   settings_.integrator.c_str(), settings_.accuracy);
     result.table.addComment(buf);
 
-    // The static quadriceps force on a 5 deg grid, by continuation from the start.
-    const KneeEquilibriumReport start = solveKneeEquilibriumAt(knee, profile_.from, true);
+    // The static quadriceps force on the table's grid, by continuation from the turning point `to` back to the
+    // start `from` (on the built-in knee the 1-deg steps from 80 deg down to 60 deg each took 30-60 Newton
+    // iterations and three of them a damped relaxation, 5.6 s in all; from 10 deg up, 5 iterations each, 0.35 s),
+    // then the starting equilibrium at `from` from the table's last solution. Where the table stops short, the
+    // start is solved by continuation from the model's reference flexion instead.
+    double startAt = profile_.to;
+    KneeEquilibriumReport start = solveKneeEquilibriumAt(knee, startAt, true);
+    StaticQuadricepsTable table;
+    if (start.eq.converged) {
+        startAt = profile_.from;
+        table = solveStaticQuadricepsTable(knee, start, profile_.to, profile_.from, units::deg(kTableStepDeg),
+                                           [this] { return deadlinePassed(); });
+        if (table.stopped.empty()) {
+            KneeEquilibriumSolver solver(knee, true);
+            SimTK::Vec6 tq = knee.tibiaQ();
+            tq[0] = profile_.from * knee.tibiaFlexionSign();
+            start = solver.solve(tq, knee.patellaQ(), knee.quadricepsForce());
+        } else {
+            start = solveKneeEquilibriumAt(knee, profile_.from, true);
+        }
+    }
     if (!start.eq.converged) {
         result.table.addRow(recorder.sample(knee, start.eq));
         result.ok = false;
         result.failure = "the starting equilibrium (quadriceps force unknown) at " +
-                         std::to_string(units::toDeg(profile_.from)) + " deg did not converge: " + start.eq.message;
+                         std::to_string(units::toDeg(startAt)) + " deg did not converge: " + start.eq.message;
         return result;
     }
     const SimTK::State startState = knee.state();
-    const StaticQuadricepsTable table =
-        solveStaticQuadricepsTable(knee, start, profile_.from, profile_.to, units::deg(kTableStepDeg));
     if (!table.stopped.empty()) result.table.addComment("controller: " + table.stopped);
     const std::vector<double>& grid = table.flexion;
     const std::vector<double>& force = table.force;

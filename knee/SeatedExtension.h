@@ -3,7 +3,7 @@
 // quadriceps force driven by a tracking controller so that flexion follows `from` -> `to` -> `from` at constant
 // speed. Controller: F = F_static(target) + Kp (flexion - target) + Kd (flexion rate - target rate), clamped at 0,
 // where F_static is the quadriceps force that holds each flexion in static equilibrium (solved beforehand on a
-// 5 deg grid, linearly interpolated). Starts from the static equilibrium at `from`. Angles rad, speed rad/s.
+// 1 deg grid by continuation from `to` up to `from`, linearly interpolated). Starts from the static equilibrium at `from`. Angles rad, speed rad/s.
 #pragma once
 
 #include "knee/Activity.h"
@@ -35,6 +35,9 @@ public:
     static constexpr double kProportionalGain_N_per_rad = 1000;
     static constexpr double kDerivativeGain_Ns_per_rad = 20;
     static constexpr double kTableStepDeg = 1;  // grid of the static quadriceps force
+    // Used unless the model file names one: implicit, so the patella's stiff mode does not limit the steps
+    // (knee/DynamicRun.h has the measurements).
+    static constexpr const char* kDefaultIntegrator = "bdf2";
 
 private:
     ExtensionProfile profile_;

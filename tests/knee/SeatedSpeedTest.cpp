@@ -1,0 +1,85 @@
+// What the seated extension's speed rests on, on the built-in knee: the bdf2 integrator (CPodes BDF, order <= 2)
+// against full-order CPodes at a 100 times tighter accuracy over a short cycle, and the static quadriceps-force
+// table, now solved by continuation upward from the turning point, against the same table solved downward.
+#include "KneeTestModels.h"
+
+#include "engine/Units.h"
+#include "knee/KneeEquilibrium.h"
+#include "knee/KneeModel.h"
+#include "knee/SeatedExtension.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace trochlea;
+
+namespace {
+
+ModelDescription shortCycle(const std::string& integrator, double accuracy) {
+    ModelDescription d = test::defaultModel();
+    d.activity.type = "seated-extension";
+    d.activity.range_given = true;
+    d.sweep.flexion_from = units::deg(80);
+    d.sweep.flexion_to = units::deg(65);
+    d.activity.integrator = integrator;
+    d.activity.integrator_given = true;
+    d.activity.accuracy = accuracy;
+    d.activity.stop_on_lift_off = false;
+    return d;
+}
+
+// 80 -> 65 -> 80 deg at 20 deg/s (2 s): the default integrator at its default accuracy follows the reference's
+// flexion, patellofemoral force and patellar tilt sample by sample (on the whole cycle 80 -> 10 -> 80 deg the
+// differences were 0.009 deg, 0.31 N of a 157 N peak and 0.04 deg).
+TEST(SeatedExtensionIntegrator, Bdf2AgreesWithFullOrderCpodesAtTighterAccuracy) {
+    ASSERT_STREQ(SeatedExtension::kDefaultIntegrator, "bdf2");
+    const ModelDescription fast = shortCycle("bdf2", 1e-3), ref = shortCycle("cpodes", 1e-5);
+    KneeModel k1(fast), k2(ref);
+    SeatedExtension a1(fast), a2(ref);
+    const ActivityResult r1 = a1.run(k1), r2 = a2.run(k2);
+    ASSERT_TRUE(r1.ok) << r1.failure;
+    ASSERT_TRUE(r2.ok) << r2.failure;
+    ASSERT_EQ(r1.table.rows().size(), r2.table.rows().size());
+    ASSERT_GT(r1.table.rows().size(), 150u);  // 2 s at 0.01 s
+    const auto f1 = r1.table.column("flexion_deg"), f2 = r2.table.column("flexion_deg");
+    const auto p1 = r1.table.column("pf_contact_total_N"), p2 = r2.table.column("pf_contact_total_N");
+    const auto t1 = r1.table.column("patella_tilt_deg"), t2 = r2.table.column("patella_tilt_deg");
+    double df = 0, dp = 0, dt = 0, peak = 0;
+    for (std::size_t i = 0; i < f1.size(); ++i) {
+        df = std::max(df, std::abs(f1[i] - f2[i]));
+        dp = std::max(dp, std::abs(p1[i] - p2[i]));
+        dt = std::max(dt, std::abs(t1[i] - t2[i]));
+        peak = std::max(peak, std::abs(p2[i]));
+    }
+    EXPECT_GT(peak, 50.0);  // the patella is loaded
+    EXPECT_LT(df, 0.05) << "flexion deg";
+    EXPECT_LT(dp, 0.01 * peak) << "PF force N";
+    EXPECT_LT(dt, 0.1) << "patellar tilt deg";
+}
+
+// The table's forces are equilibria, not artefacts of the path that reached them: solved from 60 deg upward and
+// from 66 deg downward, in 1 deg steps, they agree at every grid angle.
+TEST(SeatedExtensionTable, StaticForceDoesNotDependOnTheContinuationDirection) {
+    ModelDescription d = test::defaultModel();
+    KneeModel knee(d);
+    knee.setGravity(SimTK::Vec3(-d.gravity_F.norm(), 0, 0));  // the seated posture
+    const double lo = units::deg(60), hi = units::deg(66), step = units::deg(1);
+    const KneeEquilibriumReport atLo = solveKneeEquilibriumAt(knee, lo, true);
+    ASSERT_TRUE(atLo.eq.converged) << atLo.eq.message;
+    const StaticQuadricepsTable up = solveStaticQuadricepsTable(knee, atLo, lo, hi, step);
+    ASSERT_TRUE(up.stopped.empty()) << up.stopped;
+    const KneeEquilibriumReport atHi = solveKneeEquilibriumAt(knee, hi, true);
+    ASSERT_TRUE(atHi.eq.converged) << atHi.eq.message;
+    const StaticQuadricepsTable down = solveStaticQuadricepsTable(knee, atHi, hi, lo, step);
+    ASSERT_TRUE(down.stopped.empty()) << down.stopped;
+    ASSERT_GE(up.flexion.size(), 7u);  // 1 deg or a little less (the step count rounds up)
+    ASSERT_EQ(down.flexion.size(), up.flexion.size());
+    for (std::size_t i = 0; i < up.flexion.size(); ++i) {
+        EXPECT_NEAR(up.flexion[i], down.flexion[i], 1e-12);
+        EXPECT_GT(up.force[i], 10.0);
+        EXPECT_NEAR(up.force[i], down.force[i], 0.01) << "at " << units::toDeg(up.flexion[i]) << " deg";
+    }
+}
+
+}  // namespace
