@@ -1,8 +1,10 @@
 // Knee benchmarks on the built-in knee: one PF contact evaluation, one residual (Simbody realize + all forces),
 // one equilibrium solve (a 1-degree continuation step and a cold start), and the whole 0-120 degree sweep; with the
-// free tibia: one 12-unknown equilibrium solve (a 1-degree continuation step) and the whole seated extension.
+// free tibia: one 12-unknown equilibrium solve (a 1-degree continuation step) and the whole seated extension (the
+// built-in knee with its default integrator and with SemiExplicitEuler2, and the DM knee).
 #include "contact/SphereMeshQuery.h"
 #include "engine/ModelFile.h"
+#include "engine/ModelLoader.h"
 #include "engine/Units.h"
 #include "knee/KneeCoordinates.h"
 #include "knee/KneeEquilibrium.h"
@@ -13,7 +15,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
 #include <memory>
+#include <string>
 
 using namespace trochlea;
 
@@ -155,17 +159,52 @@ void BM_FullEquilibrium12ContinuationStep45(benchmark::State& st) {
 BENCHMARK(BM_FullEquilibrium12ContinuationStep45)->Unit(benchmark::kMillisecond);
 
 // The whole seated extension 80 -> 10 -> 80 deg at 20 deg/s: the starting equilibrium, the static force table and
-// the integration (7.5 s of motion).
-void BM_SeatedExtensionCycle(benchmark::State& st) {
-    const ModelDescription d = defaultModel();
+// the integration (7.5 s of motion), with the activity's default integrator (bdf2) or a named one; counters: the
+// integrator's steps and force evaluations (from the table's header).
+void seatedCycle(benchmark::State& st, ModelDescription d, const std::string& integrator) {
+    if (!integrator.empty()) {
+        d.activity.integrator = integrator;
+        d.activity.integrator_given = true;
+    }
+    ActivityResult r;
     for (auto _ : st) {
         KneeModel knee(d);
         SeatedExtension act(d);
-        const ActivityResult r = act.run(knee);
+        r = act.run(knee);
         if (!r.ok) st.SkipWithError(r.failure.c_str());
     }
+    for (const std::string& c : r.table.comments()) {
+        int steps = 0, attempted = 0, evaluations = 0;
+        if (std::sscanf(c.c_str(), "integrator work: %d steps (%d attempted), %d force evaluations", &steps, &attempted,
+                        &evaluations) == 3) {
+            st.counters["steps"] = steps;
+            st.counters["force_evaluations"] = evaluations;
+        }
+    }
 }
+void BM_SeatedExtensionCycle(benchmark::State& st) { seatedCycle(st, defaultModel(), ""); }
 BENCHMARK(BM_SeatedExtensionCycle)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+void BM_SeatedExtensionCycleSemiExplicitEuler2(benchmark::State& st) {
+    seatedCycle(st, defaultModel(), "semi-explicit-euler2");
+}
+BENCHMARK(BM_SeatedExtensionCycleSemiExplicitEuler2)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+
+// The same on the Grand Challenge DM knee (DM.osim where it lies; skipped without it).
+void seatedCycleDm(benchmark::State& st, const std::string& integrator) {
+    const std::string path = std::string(TROCHLEA_SHARED_DIR) + "/geometry/grand-challenge-dm/DM.osim";
+    ModelDescription d;
+    try {
+        d = loadAnyModel(path);
+    } catch (const std::exception& e) {
+        st.SkipWithError((std::string("DM knee not loaded: ") + e.what()).c_str());
+        return;
+    }
+    seatedCycle(st, d, integrator);
+}
+void BM_SeatedExtensionCycleDm(benchmark::State& st) { seatedCycleDm(st, ""); }
+BENCHMARK(BM_SeatedExtensionCycleDm)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+void BM_SeatedExtensionCycleDmSemiExplicitEuler2(benchmark::State& st) { seatedCycleDm(st, "semi-explicit-euler2"); }
+BENCHMARK(BM_SeatedExtensionCycleDmSemiExplicitEuler2)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 
 }  // namespace
 

@@ -14,6 +14,7 @@ public:
     void addRow(const std::vector<double>& values);  // must match the column count
     const std::vector<std::string>& columns() const { return columns_; }
     const std::vector<std::vector<double>>& rows() const { return rows_; }
+    const std::vector<std::string>& comments() const { return comments_; }  // without the leading '#'
     int columnIndex(const std::string& name) const;  // -1 if absent
     std::vector<double> column(const std::string& name) const;  // throws std::out_of_range if absent
     // Writes to path.tmp then renames over path; throws InputError naming the path on failure.
