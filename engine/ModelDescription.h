@@ -249,6 +249,27 @@ struct QuadricepsLoad {
     double wrap_radius = 0;
 };
 
+// One point of a cartilage separator: a position on the trochlea and its outward unit normal, femur frame (m).
+struct SeparatorPoint {
+    Vec3 p_F{0};
+    Vec3 n_F{1, 0, 0};
+};
+
+// The cartilage separator (MPFL report; issue 7 part 3; contact/CartilageSeparator.h): points with outward normals
+// fixed in the femur that push a sphere fixed in the patella away along their normals when its surface comes
+// closer than the clearance. Law per point: F = k (clearance - gap)^n (1 + c ddelta/dt), tension-free. SI.
+struct CartilageSeparatorModel {
+    enum class Points { Given, FemoralComponent };
+    Points source = Points::Given;        // FemoralComponent: the femoral mesh's vertices (area-weighted normals)
+    std::vector<SeparatorPoint> points;   // Given: femur frame, m, unit normals
+    double clearance = 0.001;             // m
+    double stiffness = 0;                 // N / m^exponent, per point
+    double exponent = 2;                  // n >= 1
+    double damping = 0;                   // c in s/m
+    std::optional<Vec3> sphere_centre_P;  // patellar sphere (m, patella frame); absent: the button's sphere
+    std::optional<double> sphere_radius;  // m
+};
+
 struct PfContactModel {
     double hunt_crossley_damping = 0.5;   // c_H in s/m: F = F_hertz (1 + 1.5 c_H ddelta/dt)
     bool use_mesh_curvature = true;       // Hertz with the femoral surface's local curvature (else sphere radius only)
@@ -256,11 +277,13 @@ struct PfContactModel {
     // button mesh against the femoral mesh, elastic foundation as the TF contact, contact/PfMeshContact.h: the
     // button's polyethylene layer, modulus and Poisson ratio from patellar_button.material, on a rigid component;
     // c_H above as the per-triangle Hunt-Crossley damping). use_mesh_curvature is a Sphere option only.
-    enum class Model { Sphere, Mesh };
+    // Separator: the cartilage separator (contact/CartilageSeparator.h), its parameters in `separator`.
+    enum class Model { Sphere, Mesh, Separator };
     Model model = Model::Sphere;
     double layer_thickness = 0;           // m, Mesh: 0 takes the button mesh's extent along its cap axis
     double max_proximity = 0.002;         // m, Mesh: depths accepted along the rays, [0, max]
     bool nonlinear = false;               // Mesh: P = -K ln(1 - d/h) instead of K d/h
+    CartilageSeparatorModel separator;    // Model::Separator
 };
 
 // The tibiofemoral elastic-foundation contact between the femoral component and the tibial insert (DESIGN.md
@@ -313,6 +336,20 @@ struct ActivitySettings {
     SquatRig squat;                      // the squat's rig and controller
 };
 
+// An MPFL reconstruction graft (model file `mpfl_graft:`; studies/MpflGraft.h builds it): femoral fixation point,
+// patellar attachment (a point, or a third of the medial patellar edge by name), law and parameters, fixed at a
+// flexion angle with a pretension. SI: m, rad, N; SpringDamper N/m and N s/m, Blankevoort N per unit strain and N s.
+struct MpflGraftDescription {
+    Vec3 p_F_femur{0};
+    std::optional<Vec3> p_P_patella;      // absent: the attachment third below
+    std::string attachment = "central";   // proximal, central, distal (studies/MpflIsometry.h medialEdgeThirds)
+    BundleDescription::Law law = BundleDescription::Law::SpringDamper;
+    double stiffness = 20000;
+    double damping = 5;
+    double fixation_flexion = SimTK::convertDegreesToRadians(30.0);
+    double pretension_N = 10;
+};
+
 struct ModelDescription {
     std::string source_file;     // the model file, as given
     std::string name;
@@ -332,6 +369,7 @@ struct ModelDescription {
     std::optional<TfContactModel> tf_contact;  // absent: no tibiofemoral contact (the tibia must be prescribed)
     SweepActivity sweep;
     ActivitySettings activity;
+    std::optional<MpflGraftDescription> mpfl_graft;  // absent: no graft (the native or deficient knee as given)
     // Filled by model importers (OpenSim): the parts later issues use, what was imported, and every element not
     // understood or changed on import, one line each.
     std::vector<MuscleDescription> muscles;

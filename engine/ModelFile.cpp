@@ -78,6 +78,13 @@ MassProperties parseMass(YamlMap& body) {
 
 }  // namespace
 
+void parseLandmarkSection(YamlMap landmarks, ModelDescription& model) {
+    for (const BodyId b : {BodyId::Femur, BodyId::Tibia, BodyId::Patella})
+        if (auto lm = landmarks.optionalMap(bodyName(b)))
+            for (const auto& [name, point] : parseLandmarks(*lm)) model.landmarks[static_cast<int>(b)][name] = point;
+    landmarks.finish();
+}
+
 void parseBodies(YamlMap bodies, ModelDescription& model) {
     {
         YamlMap tibia = bodies.map("tibia");
@@ -169,12 +176,16 @@ void parseReferencePose(YamlMap pose, ModelDescription& model) {
 
 namespace {
 
-PfContactModel parsePfContact(YamlMap pf) {
+PfContactModel parsePfContact(YamlMap pf, const Context& ctx) {
     PfContactModel c;
     c.hunt_crossley_damping =
         pf.number("hunt_crossley_damping_s_per_m", "s/m", NumberRange::nonNegative(), c.hunt_crossley_damping);
     if (auto v = pf.find("use_mesh_curvature")) c.use_mesh_curvature = v->boolean();
     parsePfContactModelKeys(pf, c);
+    if (c.model == PfContactModel::Model::Separator)
+        c.separator = parseSeparator(pf.map("separator"), ctx);
+    else
+        pf.forbid("separator", "applies only with 'model: separator'");
     pf.finish();
     return c;
 }
@@ -276,12 +287,13 @@ ModelDescription parseDocument(const YAML::Node& root, const std::string& source
     model.femoral_component = parseFemoralComponent(top.map("femoral_component"), ctx);
     model.tibial_insert = parseTibialInsert(top.map("tibial_insert"), ctx);
     model.patellar_button = parsePatellarButton(top.map("patellar_button"), ctx);
-    if (auto pf = top.optionalMap("pf_contact")) model.pf_contact = parsePfContact(*pf);
+    if (auto pf = top.optionalMap("pf_contact")) model.pf_contact = parsePfContact(*pf, ctx);
     model.quadriceps = parseQuadriceps(top.map("quadriceps"));
     model.bundles = parseLigaments(top.sequence("ligaments"));
     if (auto tf = top.optionalMap("tf_contact")) model.tf_contact = parseTfContact(*tf);
     if (top.has("muscles")) model.muscles = parseMuscles(top.sequence("muscles"));
     parseActivity(top.map("activity"), model);
+    if (auto g = top.optionalMap("mpfl_graft")) model.mpfl_graft = parseMpflGraft(*g);
     top.finish();
 
     // Cross-section checks.

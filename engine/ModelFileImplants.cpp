@@ -185,9 +185,13 @@ PatellarButton parsePatellarButton(YamlMap c, const Context& ctx) {
 }
 
 void parsePfContactModelKeys(YamlMap& pf, PfContactModel& c) {
-    if (auto v = pf.find("model"))
-        c.model = v->choice({"sphere", "mesh"}) == "mesh" ? PfContactModel::Model::Mesh : PfContactModel::Model::Sphere;
-    if (c.model == PfContactModel::Model::Sphere) {
+    if (auto v = pf.find("model")) {
+        const std::string m = v->choice({"sphere", "mesh", "separator"});
+        c.model = m == "mesh"        ? PfContactModel::Model::Mesh
+                  : m == "separator" ? PfContactModel::Model::Separator
+                                     : PfContactModel::Model::Sphere;
+    }
+    if (c.model != PfContactModel::Model::Mesh) {
         const std::string why = "applies to model: mesh only (the elastic-foundation PF contact)";
         pf.forbid("layer_thickness_mm", why);
         pf.forbid("max_proximity_mm", why);

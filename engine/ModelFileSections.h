@@ -36,4 +36,17 @@ std::vector<BundleDescription> parseLigaments(const std::vector<YamlValue>& item
 std::vector<MuscleDescription> parseMuscles(const std::vector<YamlValue>& items);
 QuadricepsLoad parseQuadriceps(YamlMap quadriceps);
 
+// pf_contact's `separator:` mapping (engine/ModelFileSeparator.cpp): law, sphere and points (inline, a CSV file
+// relative to the model file, or generated from the femoral component).
+CartilageSeparatorModel parseSeparator(YamlMap separator, const Context& ctx);
+// Reads separator points from a CSV file: header x_mm,y_mm,z_mm,nx,ny,nz, '#' comments; InputError names the file,
+// the line and the column of a bad value.
+std::vector<SeparatorPoint> readSeparatorPointsCsv(const std::string& path);
+// A `landmarks:` mapping with optional `femur`, `tibia`, `patella` maps of name: [x, y, z] (mm, that body's
+// frame), merged into the model's landmarks (a name already there is replaced). For files that add landmarks to an
+// imported model (engine/ModelLoader.h).
+void parseLandmarkSection(YamlMap landmarks, ModelDescription& model);
+// The top-level `mpfl_graft:` section (engine/ModelFileMpfl.cpp).
+MpflGraftDescription parseMpflGraft(YamlMap graft);
+
 }  // namespace trochlea::modelfile

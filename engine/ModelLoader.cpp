@@ -8,6 +8,7 @@
 
 #include "engine/Error.h"
 #include "engine/ModelFile.h"
+#include "engine/ModelFileSections.h"
 #include "engine/OsimImport.h"
 #include "engine/YamlReader.h"
 
@@ -26,6 +27,8 @@ std::string lowerExtension(const std::string& path) {
 ModelDescription loadOsimMapping(const std::string& path, const YAML::Node& root) {
     YamlMap doc = YamlMap::document(root, path);
     YamlMap o = doc.map("opensim");
+    std::optional<YamlMap> landmarks = doc.optionalMap("landmarks");
+    std::optional<YamlMap> graft = doc.optionalMap("mpfl_graft");
     doc.finish();
     OsimMapping m;
     const YamlValue model = o.at("model", "the .osim model file, relative to this file");
@@ -39,7 +42,10 @@ ModelDescription loadOsimMapping(const std::string& path, const YAML::Node& root
     fs::path osim(model.text());
     if (osim.is_relative()) osim = fs::path(path).parent_path() / osim;
     if (!fs::is_regular_file(osim)) model.fail("model file '" + osim.string() + "' does not exist");
-    return importOsimModel(osim.string(), m);
+    ModelDescription desc = importOsimModel(osim.string(), m);
+    if (landmarks) modelfile::parseLandmarkSection(*landmarks, desc);
+    if (graft) desc.mpfl_graft = modelfile::parseMpflGraft(*graft);
+    return desc;
 }
 
 }  // namespace

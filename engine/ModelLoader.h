@@ -9,6 +9,10 @@
 //     knee_flexion: knee_flex_r
 //     quadriceps_muscle: vasint_r  # the sweep's quadriceps line (absent from the model: the vasti's mean)
 //     quadriceps_force_N: 40
+//   landmarks:                    # optional: added to (or replacing) the imported landmarks, mm, body frames
+//     femur: {schoettle_point: [x, y, z], medial_epicondyle: [...], adductor_tubercle: [...]}
+//     patella: {superior_pole: [...], inferior_pole: [...], medial_edge: [...]}
+//   mpfl_graft: {...}             # optional: as in a model file (docs/mpfl.md)
 #pragma once
 
 #include <string>
