@@ -130,8 +130,12 @@ KneeModel::KneeModel(ModelDescription description)
     auto* contact = new SphereMeshContactForce(matter_, matter_.Ground().getMobilizedBodyIndex(),
                                                implants_.X_FM_femoral, femoralScene_,
                                                patella_.getMobilizedBodyIndex(), cp);
-    Force::Custom(forces_, contact);
+    Force::Custom sphereContact(forces_, contact);
     pfContact_ = contact;
+    if (desc_.pf_contact.model == PfContactModel::Model::Separator) {
+        sphereContact.setDisabledByDefault(true);
+        addSeparator();
+    }
     }
 
     if (desc_.tf_contact) {
@@ -169,6 +173,25 @@ KneeModel::KneeModel(ModelDescription description)
     setPatellaPose(desc_.patella_initial);
     zeroUdot_.resize(state_.getNU());
     zeroUdot_ = 0;
+}
+
+void KneeModel::addSeparator() {
+    const CartilageSeparatorModel& m = desc_.pf_contact.separator;
+    std::vector<SeparatorPoint> points = m.source == CartilageSeparatorModel::Points::FemoralComponent
+                                             ? separatorPointsFromMesh(implants_.femoral_M, implants_.X_FM_femoral)
+                                             : m.points;
+    SeparatorLaw law;
+    law.clearance = m.clearance;
+    law.stiffness = m.stiffness;
+    law.exponent = m.exponent;
+    law.damping = m.damping;
+    const Vec3 centre = m.sphere_centre_P.value_or(implants_.button_sphere_P.centre);
+    const double radius = m.sphere_radius.value_or(implants_.button_sphere_P.radius);
+    auto* sep = new CartilageSeparatorForce(matter_, matter_.Ground().getMobilizedBodyIndex(), std::move(points),
+                                            patella_.getMobilizedBodyIndex(), centre, radius, law,
+                                            desc_.side == Side::Right);
+    Force::Custom(forces_, sep);
+    separator_ = sep;
 }
 
 void KneeModel::setTibiaPose(const TibiaPose& pose) { setTibiaQ(tibiaPoseToQ(pose, desc_.side)); }
@@ -334,6 +357,7 @@ const SphereMeshContactForce& KneeModel::pfContact() const {
 }
 
 PfContactResult KneeModel::evaluatePfContact(const SimTK::State& state) const {
+    if (separator_) return separator_->evaluate(state);
     if (pfContact_) return pfContact_->evaluate(state);
     return summarizePfMeshContact(pfMeshContact_->evaluate(state));
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "bodies/ImplantGeometry.h"
+#include "contact/CartilageSeparator.h"
 #include "contact/ElasticFoundationContactForce.h"
 #include "contact/MeshScene.h"
 #include "contact/SphereMeshContactForce.h"
@@ -83,7 +84,10 @@ public:
     const SphereMeshContactForce& pfContact() const;
     // The elastic-foundation PF contact (model: mesh: the button mesh casting on the femoral mesh), else nullptr.
     const ElasticFoundationContactForce* pfMeshContact() const { return pfMeshContact_; }
-    // The PF contact of either model as a PfContactResult (state realized to Velocity; the mesh model's loads
+    // The cartilage separator when the model's pf_contact is `model: separator` (the sphere contact is then built
+    // but disabled), else nullptr.
+    const CartilageSeparatorForce* separator() const { return separator_; }
+    // The PF contact of any model as a PfContactResult (state realized to Velocity; the mesh model's loads
     // are its elastic part, contact/PfMeshContact.h).
     PfContactResult evaluatePfContact(const SimTK::State& state) const;
     const std::vector<const BundleForce*>& bundles() const { return bundles_; }
@@ -114,6 +118,7 @@ public:
 
 private:
     void buildPfMeshContact();  // pf_contact model: mesh
+    void addSeparator();  // the cartilage separator force from desc_.pf_contact.separator
 
     ModelDescription desc_;
     ImplantGeometry implants_;
@@ -126,6 +131,7 @@ private:
     const SphereMeshContactForce* pfContact_ = nullptr;  // owned by the force subsystem; null for model: mesh
     std::shared_ptr<const MeshScene> buttonScene_;        // model: mesh only
     const ElasticFoundationContactForce* pfMeshContact_ = nullptr;  // model: mesh only
+    const CartilageSeparatorForce* separator_ = nullptr;  // model: separator only (owned by the force subsystem)
     QuadricepsForce* quadriceps_ = nullptr;  // owned by the force subsystem
     const ElasticFoundationContactForce* tfContact_ = nullptr;
     SimTK::ForceIndex tfContactIndex_;
