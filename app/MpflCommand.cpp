@@ -146,6 +146,8 @@ int mpflCommand(const std::vector<std::string>& args) {
         "an isometry score (RMS deviation from the length at the fixation angle). Writes DIR/isometry.csv,\n"
         "DIR/isometry_<attachment>.svg, and the sweeps with a spring-damper graft at the most isometric point and\n"
         "at the Schoettle point beside the MPFL-deficient and native knees: DIR/graft_sweeps.csv, DIR/graft_*.svg.\n"
+        "A model with an mpfl_graft section gives the graft's law, stiffness, damping, fixation angle and\n"
+        "pretension (the options below override them) and adds its own graft as a third case (graft_model).\n"
         "Exit status: 0 ok, 2 invalid input, 3 solve failed.\n\noptions");
     std::string model, out, knee = "deficient", flexion;
     int gridN = 15;
@@ -177,10 +179,20 @@ int mpflCommand(const std::vector<std::string>& args) {
         const ModelDescription desc = loadAnyModel(model);
         SweepActivity sweep;  // 0-120 deg, 1 deg
         if (!flexion.empty()) sweep = parseFlexionRange(flexion);
+        // The graft's law and parameters: the model's mpfl_graft section when it has one (options given on the
+        // command line override it), else the command's defaults.
+        GraftSpec graftTemplate;
+        if (desc.mpfl_graft) graftTemplate = graftSpecOf(desc);
+        if (!desc.mpfl_graft || vm.count("fixation-angle")) graftTemplate.fixation_flexion = units::deg(fixation_deg);
+        if (!desc.mpfl_graft || vm.count("pretension")) graftTemplate.pretension_N = pretension_N;
+        if (!desc.mpfl_graft || vm.count("stiffness")) {
+            graftTemplate.law = BundleDescription::Law::SpringDamper;
+            graftTemplate.stiffness = stiffness_N_per_mm * 1e3;
+        }
         IsometryGridSpec grid;
         grid.n = gridN;
         grid.spacing_m = units::mm(spacing_mm);
-        grid.fixation_flexion = units::deg(fixation_deg);
+        grid.fixation_flexion = graftTemplate.fixation_flexion;
         const FixationPlane plane = fixationPlaneOf(desc);
         const auto attachments = medialEdgeThirds(desc);
 
@@ -230,23 +242,27 @@ int mpflCommand(const std::vector<std::string>& args) {
             cases.push_back({"native", which == TrackingKnee::Native ? track
                                                                       : trackPatella(desc, sweep, TrackingKnee::Native),
                              false});
-        const struct {
+        struct GraftCase {
             const char* name;
-            Vec3 p_F;
-        } grafts[] = {{"graft_best", best.p_F}, {"graft_schoettle", plane.origin_F}};
+            Vec3 p_F, p_P;
+            std::string attachment;
+        };
+        std::vector<GraftCase> grafts = {{"graft_best", best.p_F, att.p_P, att.name},
+                                         {"graft_schoettle", plane.origin_F, att.p_P, att.name}};
+        if (desc.mpfl_graft)  // the model's own graft, where its section puts it
+            grafts.push_back({"graft_model", graftTemplate.p_F_femur, graftTemplate.p_P_patella,
+                              desc.mpfl_graft->p_P_patella ? std::string("given") : desc.mpfl_graft->attachment});
         const ImplantGeometry implants = buildImplantGeometry(desc);
         for (const auto& gc : grafts) {
-            GraftSpec g;
+            GraftSpec g = graftTemplate;
             g.p_F_femur = gc.p_F;
-            g.p_P_patella = att.p_P;
-            g.fixation_flexion = grid.fixation_flexion;
-            g.pretension_N = pretension_N;
-            g.stiffness = stiffness_N_per_mm * 1e3;
+            g.p_P_patella = gc.p_P;
             ModelDescription m = deficientModel;
+            m.mpfl_graft.reset();
             const double l0 = addGraft(m, g, track);
             std::printf("%s: femur (%.2f, %.2f, %.2f) mm to the %s attachment, rest length %.3f mm\n", gc.name,
-                        toMm(gc.p_F[0]), toMm(gc.p_F[1]), toMm(gc.p_F[2]), att.name.c_str(), toMm(l0));
-            const auto wraps = graftWrapAngles(track, implants.femoral_M, implants.X_FM_femoral, gc.p_F, att.p_P);
+                        toMm(gc.p_F[0]), toMm(gc.p_F[1]), toMm(gc.p_F[2]), gc.attachment.c_str(), toMm(l0));
+            const auto wraps = graftWrapAngles(track, implants.femoral_M, implants.X_FM_femoral, gc.p_F, gc.p_P);
             if (!wraps.empty())
                 std::printf("  warning: %s's straight line passes through the femoral component at %zu tracked angles "
                             "(%.1f to %.1f deg): it would wrap over the femur there (not modelled)\n",

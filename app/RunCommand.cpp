@@ -7,6 +7,7 @@
 #include "engine/Units.h"
 #include "knee/Activity.h"
 #include "knee/KneeModel.h"
+#include "studies/MpflGraft.h"
 
 #include <boost/program_options.hpp>
 
@@ -106,6 +107,7 @@ int runCommand(const std::vector<std::string>& args) {
         ModelDescription desc = loadAnyModel(model);
         if (activity.empty()) activity = desc.activity.type;
         applyRunOptions(desc, activity, flexion, tibia, speed, quadriceps);
+        desc = withModelGraft(desc);  // an mpfl_graft section: MPFL removed, the graft in place (docs/mpfl.md)
         const auto t0 = std::chrono::steady_clock::now();
         KneeModel knee(desc);
         auto act = makeActivity(activity, knee.description());

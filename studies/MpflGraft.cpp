@@ -75,4 +75,45 @@ double addGraft(ModelDescription& model, const GraftSpec& g, const PatellaTrack&
     return l0;
 }
 
+GraftSpec graftSpecOf(const ModelDescription& model) {
+    if (!model.mpfl_graft) throw InputError(model.source_file, 0, "mpfl_graft", "the model has no mpfl_graft section");
+    const MpflGraftDescription& d = *model.mpfl_graft;
+    GraftSpec g;
+    g.law = d.law;
+    g.p_F_femur = d.p_F_femur;
+    if (d.p_P_patella) {
+        g.p_P_patella = *d.p_P_patella;
+    } else {
+        bool found = false;
+        for (const PatellarAttachment& a : medialEdgeThirds(model))
+            if (a.name == d.attachment) {
+                g.p_P_patella = a.p_P;
+                found = true;
+            }
+        if (!found) throw InputError(model.source_file, 0, "mpfl_graft.attachment", "unknown attachment " + d.attachment);
+    }
+    g.fixation_flexion = d.fixation_flexion;
+    g.pretension_N = d.pretension_N;
+    g.stiffness = d.stiffness;
+    g.damping = d.damping;
+    return g;
+}
+
+ModelDescription withModelGraft(const ModelDescription& model) {
+    if (!model.mpfl_graft) return model;
+    const GraftSpec g = graftSpecOf(model);
+    SweepActivity sweep;
+    const double step = SimTK::convertDegreesToRadians(1.0);
+    const double fix = g.fixation_flexion;
+    // From 0 deg by continuation to the fixation angle (or just around it when it is at or below 0).
+    sweep.flexion_from = fix > step ? 0.0 : fix;
+    sweep.flexion_to = fix > step ? fix : fix + step;
+    sweep.flexion_step = fix > step ? fix / std::ceil(fix / step) : step;
+    const PatellaTrack track = trackPatella(model, sweep, TrackingKnee::MpflDeficient);
+    ModelDescription out = withoutMpfl(model);
+    out.mpfl_graft.reset();
+    addGraft(out, g, track);
+    return out;
+}
+
 }  // namespace trochlea

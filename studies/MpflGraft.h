@@ -37,6 +37,17 @@ BundleDescription graftBundle(const GraftSpec& graft, double rest_length_m);
 // Returns the rest length (m).
 double addGraft(ModelDescription& model, const GraftSpec& graft, const PatellaTrack& track);
 
+// The model's `mpfl_graft:` section as a GraftSpec: its patellar point, or the centre of the named third of the
+// medial patellar edge (medialEdgeThirds). Throws InputError when the model has no graft section or lacks the
+// landmarks an attachment third needs.
+GraftSpec graftSpecOf(const ModelDescription& model);
+
+// The knee a model with an `mpfl_graft:` section describes: its MPFL bundles (group "MPFL") removed and the graft
+// added, the rest length from the pretension at the fixation angle in the MPFL-deficient knee's equilibrium there
+// (a quasi-static sweep in 1 deg steps from 0 deg to the fixation angle). A model without the section is returned
+// unchanged. Throws SolveError when that sweep fails.
+ModelDescription withModelGraft(const ModelDescription& model);
+
 // Whether the straight segment a-b crosses the triangle (v0, v1, v2) strictly between its ends (same frame, m).
 bool segmentCrossesTriangle(const SimTK::Vec3& a, const SimTK::Vec3& b, const SimTK::Vec3& v0, const SimTK::Vec3& v1,
                             const SimTK::Vec3& v2);

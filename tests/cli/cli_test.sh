@@ -42,5 +42,14 @@ check "study time limit must be positive" 1 "--case-time-limit must be > 0" "$ex
 check "mpfl map and graft sweeps" 0 "graft_schoettle" "$exe" mpfl --flexion 0:40:2 --grid 5 --out "$scratch/mpfl"
 [[ $(grep -vc '^#' "$scratch/mpfl/isometry.csv") -eq 76 && -s "$scratch/mpfl/isometry_central.svg" && -s "$scratch/mpfl/graft_sweeps.csv" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL mpfl outputs (isometry.csv: header + 5 x 5 x 3 rows, heat maps, sweeps)"; }
 check "mpfl bad --knee" 2 "--knee" "$exe" mpfl --knee nope --out "$scratch/mpfl2"
+# The cartilage separator knee, and a model with an mpfl_graft section (run: MPFL replaced by the graft; mpfl: its
+# graft as a third case).
+check "mpfl on the separator knee" 0 "graft_schoettle" "$exe" mpfl "$data/models/default_separator.yaml" --flexion 0:90:3 --grid 3 --out "$scratch/mpfl_sep"
+{ cat "$data/models/default.yaml"; printf 'mpfl_graft:\n  femoral_point_mm: [-3, 8, -39]\n  attachment: central\n  pretension_N: 15\n'; } > "$scratch/graft.yaml"
+check "run with an mpfl_graft section" 0 "rows written" "$exe" run "$scratch/graft.yaml" --flexion 0:30:5 --out "$scratch/run_graft"
+head -200 "$scratch/run_graft/results.csv" | grep -v '^#' | head -1 | grep -q 'MPFL_graft_force_N' && ! head -200 "$scratch/run_graft/results.csv" | grep -v '^#' | head -1 | grep -q 'MPFL_central_force_N' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL run with mpfl_graft: expected the graft's columns and no MPFL bundles"; }
+check "mpfl with the model's graft" 0 "graft_model" "$exe" mpfl "$scratch/graft.yaml" --flexion 0:40:4 --grid 3 --out "$scratch/mpfl_graft"
+printf 'mpfl_graft:\n  femoral_point_mm: [-3, 8, -39]\n  attachment: middle\n' | cat "$data/models/default.yaml" - > "$scratch/badgraft.yaml"
+check "bad mpfl_graft attachment" 2 "mpfl_graft.attachment" "$exe" run "$scratch/badgraft.yaml" --out "$scratch/run_bad"
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]
