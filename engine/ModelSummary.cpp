@@ -1,6 +1,7 @@
 #include "engine/ModelSummary.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "engine/Units.h"
@@ -250,11 +251,33 @@ std::string summarizeModel(const ModelDescription& m) {
     tibial(out, m.tibial_insert);
     patellar(out, m.patellar_button);
     const double e_star = effectiveModulus(m.femoral_component.material, m.patellar_button.material);
+    if (m.pf_contact.model == PfContactModel::Kind::Separator) {
+        const CartilageSeparatorModel& s = m.pf_contact.separator;
+        out << "PF contact: cartilage separator, "
+            << (s.source == CartilageSeparatorModel::Points::FemoralComponent
+                    ? std::string("points: the femoral component's vertices")
+                    : std::to_string(s.points.size()) + " points")
+            << ", F = k (clearance - gap)^n per point: clearance " << num(units::toMm(s.clearance)) << " mm, k "
+            << num(s.stiffness * std::pow(1e-3, s.exponent)) << " N/mm^n, n " << num(s.exponent) << ", damping "
+            << num(s.damping) << " s/m; patellar sphere "
+            << (s.sphere_radius ? "radius " + num(units::toMm(*s.sphere_radius)) + " mm at " + mmOf(*s.sphere_centre_P)
+                                : std::string("the button's")) << "\n";
+    } else
     out << "PF contact: Hertz sphere-to-mesh, E* " << mpaOf(e_star) << " (femoral component vs button), "
         << "Hunt-Crossley c_H " << num(m.pf_contact.hunt_crossley_damping) << " s/m, "
         << (m.pf_contact.use_mesh_curvature ? "with" : "without") << " the femoral surface's curvature\n";
     quadriceps(out, m.quadriceps);
     ligaments(out, m.bundles);
+    if (m.mpfl_graft) {
+        const MpflGraftDescription& g = *m.mpfl_graft;
+        const bool sd = g.law == BundleDescription::Law::SpringDamper;
+        out << "MPFL graft (replaces the MPFL in runs): femur " << mmOf(g.p_F_femur) << " to the patella "
+            << (g.p_P_patella ? mmOf(*g.p_P_patella) : g.attachment + " third of the medial edge") << ", "
+            << (sd ? "spring-damper " + num(g.stiffness * 1e-3) + " N/mm"
+                   : "Blankevoort " + num(g.stiffness) + " N per unit strain")
+            << ", fixed at " << num(units::toDeg(g.fixation_flexion)) << " deg with " << num(g.pretension_N)
+            << " N\n";
+    }
     muscles(out, m.muscles);
     wrapSurfaces(out, m.wrap_surfaces);
     contactPairs(out, m.contact_pairs);
