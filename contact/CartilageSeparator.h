@@ -8,6 +8,7 @@
 //     F     = max(0, k delta^e (1 + c ddelta/dt))  for delta > 0, else 0   (tension-free, Hunt-Crossley form)
 // F acts on the patella along +n at the surface point q = p + gap n (and -F n on the femur there). A point acts only
 // while rho < R and |c - p| < R + clearance; at that boundary gap >= clearance, so the force is continuous.
+// The points are binned in a uniform grid so that an evaluation visits only those near the sphere.
 // SI: m, N, k in N/m^e per point, c in s/m, J.
 #pragma once
 
@@ -64,6 +65,8 @@ public:
 
 private:
     void computeInto(const SimTK::State& state, bool withVelocity, PfContactResult& out) const;
+    void buildGrid();  // the points binned in a uniform grid (femur frame), cells of a quarter of R + clearance
+
 
     const SimTK::SimbodyMatterSubsystem& matter_;
     SimTK::MobilizedBodyIndex femurBody_, patellaBody_;
@@ -72,7 +75,14 @@ private:
     double radius_;
     SeparatorLaw law_;
     bool lateralIsPlusZ_;
+    // Uniform grid over the points: only cells within R + clearance of the sphere centre are visited (the same
+    // points act as without it: each is still tested). Cell (i, j, k) holds order_[cellStart_[c] .. cellStart_[c+1]).
+    SimTK::Vec3 gridMin_{0};
+    double cellSize_ = 0;
+    int dims_[3] = {1, 1, 1};
+    std::vector<int> cellStart_, order_;
     mutable PfContactResult scratch_;  // one System per thread; not for concurrent use of one force
+    mutable std::vector<int> scratchCells_;
 };
 
 }  // namespace trochlea

@@ -182,6 +182,50 @@ TEST(CartilageSeparatorForce, SymmetricPointsGiveZeroLateralForceOnACentredPatel
     EXPECT_LT(system.getRigidBodyForces(s, SimTK::Stage::Dynamics)[patella.getMobilizedBodyIndex()][1][2], 0);
 }
 
+// The grid culling visits every point that acts: on a curved sheet of 40,401 points, at sphere positions over it,
+// the evaluation equals the brute-force sum over all points of the law along each normal.
+TEST(CartilageSeparatorForce, GridCullingMatchesBruteForce) {
+    std::vector<SeparatorPoint> pts;
+    const double Rs = 0.03;  // sheet x = (y^2 + z^2) / (2 Rs), normal toward +x
+    for (int j = -100; j <= 100; ++j)
+        for (int i = -100; i <= 100; ++i) {
+            const double y = 0.0004 * j, z = 0.0004 * i;
+            pts.push_back({Vec3((y * y + z * z) / (2 * Rs), y, z), Vec3(1, -y / Rs, -z / Rs).normalize()});
+        }
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    SimTK::Body::Rigid body(SimTK::MassProperties(1, Vec3(0), SimTK::UnitInertia(1e-4)));
+    SimTK::MobilizedBody::Translation patella(matter.Ground(), SimTK::Transform(), body, SimTK::Transform());
+    const double R = 0.02;
+    const SeparatorLaw l = law(1e-3, 1e7, 1.7);
+    auto* sep = new CartilageSeparatorForce(matter, SimTK::GroundIndex, pts, patella.getMobilizedBodyIndex(), Vec3(0),
+                                            R, l, true);
+    SimTK::Force::Custom(forces, sep);
+    system.realizeTopology();
+    SimTK::State s = system.getDefaultState();
+    int acting = 0;
+    for (const Vec3& c : {Vec3(0.0205, 0, 0), Vec3(0.021, 0.011, -0.007), Vec3(0.0235, -0.02, 0.019),
+                         Vec3(0.019, 0.03, 0.03), Vec3(0.5, 0, 0)}) {
+        patella.setQ(s, c);
+        system.realize(s, SimTK::Stage::Velocity);
+        Vec3 brute(0);
+        int n = 0;
+        for (const SeparatorPoint& sp : pts) {
+            double gap;
+            Vec3 q;
+            if (!separatorGap(sp.p_F, sp.n_F, c, R, l.clearance, gap, q) || !(l.clearance - gap > 0)) continue;
+            brute += separatorForce(l, l.clearance - gap, 0) * sp.n_F;
+            ++n;
+        }
+        const PfContactResult r = sep->evaluate(s);
+        EXPECT_EQ(int(r.regions.size()), n);
+        EXPECT_NEAR((r.force_on_sphere_G - brute).norm(), 0, 1e-12 * (brute.norm() + 1e-30));
+        acting += n;
+    }
+    EXPECT_GT(acting, 100);  // the positions do reach the sheet
+}
+
 TEST(SeparatorPointsFromMesh, VertexNormalsOfAFlatGridFaceItsOutwardSide) {
     TriangleMesh m;
     for (int j = 0; j < 3; ++j)
