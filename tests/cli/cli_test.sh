@@ -50,6 +50,11 @@ check "run with an mpfl_graft section" 0 "rows written" "$exe" run "$scratch/gra
 head -200 "$scratch/run_graft/results.csv" | grep -v '^#' | head -1 | grep -q 'MPFL_graft_force_N' && ! head -200 "$scratch/run_graft/results.csv" | grep -v '^#' | head -1 | grep -q 'MPFL_central_force_N' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL run with mpfl_graft: expected the graft's columns and no MPFL bundles"; }
 check "mpfl with the model's graft" 0 "graft_model" "$exe" mpfl "$scratch/graft.yaml" --flexion 0:40:4 --grid 3 --out "$scratch/mpfl_graft"
 printf 'mpfl_graft:\n  femoral_point_mm: [-3, 8, -39]\n  attachment: middle\n' | cat "$data/models/default.yaml" - > "$scratch/badgraft.yaml"
+if [[ -d "$data/../../shared/geometry/grand-challenge-dm" ]]; then
+    check "mpfl on the DM knee" 0 "graft_schoettle" "$exe" mpfl "$data/models/dm_mpfl.yaml" --flexion 0:60:10 --grid 3 --out "$scratch/mpfl_dm"
+else
+    echo "skipped: mpfl on the DM knee (../shared/geometry/grand-challenge-dm is absent)"
+fi
 check "bad mpfl_graft attachment" 2 "mpfl_graft.attachment" "$exe" run "$scratch/badgraft.yaml" --out "$scratch/run_bad"
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]
