@@ -251,7 +251,7 @@ std::string summarizeModel(const ModelDescription& m) {
     tibial(out, m.tibial_insert);
     patellar(out, m.patellar_button);
     const double e_star = effectiveModulus(m.femoral_component.material, m.patellar_button.material);
-    if (m.pf_contact.model == PfContactModel::Kind::Separator) {
+    if (m.pf_contact.model == PfContactModel::Model::Separator) {
         const CartilageSeparatorModel& s = m.pf_contact.separator;
         out << "PF contact: cartilage separator, "
             << (s.source == CartilageSeparatorModel::Points::FemoralComponent
