@@ -35,7 +35,7 @@ TEST(ModelFilePfContact, MeshKeysAreRejectedForTheSphereModel) {
               "default.yaml:85: key 'pf_contact.layer_thickness_mm': not allowed: applies to model: mesh only (the "
               "elastic-foundation PF contact)");
     EXPECT_EQ(parseError(editedDefault(kPf, std::string(kPf) + "  model: cube\n")),
-              "default.yaml:85: key 'pf_contact.model': expected one of sphere, mesh, got 'cube'");
+              "default.yaml:85: key 'pf_contact.model': expected one of sphere, mesh, separator, got 'cube'");
 }
 
 TEST(ModelFileBundleWrap, WrapCylinderInSi) {
