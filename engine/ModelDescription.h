@@ -186,6 +186,14 @@ struct BundleDescription {
     std::optional<BundleWrapCylinder> wrap_cylinder;  // the model file's `wrap:` (two-point paths only)
 };
 
+// A cylinder fixed in the femur that a muscle's path wraps over (CylinderWrap.h): centre and axis in the femur
+// frame, radius in m.
+struct FemoralWrapCylinder {
+    Vec3 centre_F{0};
+    Vec3 axis_F{0, 0, 1};
+    double radius = 0;
+};
+
 // A Hill-type muscle crossing the knee, with OpenSim's parameters (Millard 2012 or Thelen 2003), its path in the
 // trochlea body frames and the wrap surfaces it uses. From the OpenSim importer or a model file's `muscles:`
 // section (type "HillMuscle"); forces/HillMuscle.h is its force element (the knee does not use it yet).
@@ -198,6 +206,18 @@ struct MuscleDescription {
     double optimal_fiber_length = 0;      // m
     double tendon_slack_length = 0;       // m
     double pennation_angle_at_optimal = 0;  // rad
+    std::optional<FemoralWrapCylinder> wrap_cylinder;  // model file `wrap`: every segment may wrap over it
+};
+
+// The direction of the quadriceps bundles' resultant pull on the patella, set three ways as in Michaud et al.
+// (forces/MuscleLineOfAction.h): the bundles' own paths (Anatomy), a quadriceps tendon angle QTAx (rad, the
+// resultant's angle from the femoral +Y axis in the frontal Y-Z plane, lateral positive), or toward a femoral
+// point (e.g. the ASIS, m in the femur frame).
+struct MuscleLineOfAction {
+    enum class Kind { Anatomy, Qtax, TowardPoint };
+    Kind kind = Kind::Anatomy;
+    double qtax = 0;       // rad
+    Vec3 point_F{0};       // m
 };
 
 // An analytic wrap surface fixed in a body: an ellipsoid (radii along W's axes) or a cylinder (axis W's Z, centred
@@ -335,6 +355,7 @@ struct ModelDescription {
     // Filled by model importers (OpenSim): the parts later issues use, what was imported, and every element not
     // understood or changed on import, one line each.
     std::vector<MuscleDescription> muscles;
+    MuscleLineOfAction muscle_line_of_action;  // the muscles section's line_of_action
     std::vector<WrapSurfaceDescription> wrap_surfaces;
     std::vector<ContactPairDescription> contact_pairs;
     std::vector<std::string> import_summary;

@@ -280,7 +280,7 @@ ModelDescription parseDocument(const YAML::Node& root, const std::string& source
     model.quadriceps = parseQuadriceps(top.map("quadriceps"));
     model.bundles = parseLigaments(top.sequence("ligaments"));
     if (auto tf = top.optionalMap("tf_contact")) model.tf_contact = parseTfContact(*tf);
-    if (top.has("muscles")) model.muscles = parseMuscles(top.sequence("muscles"));
+    if (auto muscles = top.find("muscles")) parseMuscleSection(*muscles, model);
     parseActivity(top.map("activity"), model);
     top.finish();
 

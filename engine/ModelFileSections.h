@@ -2,6 +2,7 @@
 // N, kg, MPa) in, SI out. Each parser rejects the section's unknown keys before it returns.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,12 @@ void parsePfContactModelKeys(YamlMap& pf, PfContactModel& c);
 std::vector<PathPoint> parsePath(const YamlValue& path);
 std::vector<BundleDescription> parseLigaments(const std::vector<YamlValue>& items);
 std::vector<MuscleDescription> parseMuscles(const std::vector<YamlValue>& items);
+// With a shared wrap for muscles without their own `wrap` key (`quadriceps` resolves to the quadriceps' cylinder).
+std::vector<MuscleDescription> parseMuscles(const std::vector<YamlValue>& items, const QuadricepsLoad& quadriceps,
+                                            const std::optional<FemoralWrapCylinder>& shared_wrap);
+// The muscles section: a sequence of muscles, or a mapping {wrap, line_of_action, bundles}; needs model.quadriceps
+// parsed first. Fills model.muscles and model.muscle_line_of_action.
+void parseMuscleSection(const YamlValue& section, ModelDescription& model);
 QuadricepsLoad parseQuadriceps(YamlMap quadriceps);
 
 }  // namespace trochlea::modelfile

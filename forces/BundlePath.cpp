@@ -3,6 +3,8 @@
 
 #include "engine/Error.h"
 
+#include <cmath>
+
 namespace trochlea {
 
 using SimTK::Vec3;
@@ -35,7 +37,62 @@ WrapPath BundlePath::calcWrap_G(const SimTK::SimbodyMatterSubsystem& matter, con
 }
 
 bool BundlePath::isWrapping(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
+    if (segment_wrap_) {
+        for (const WrapPath& w : calcSegments_G(matter, state))
+            if (w.wraps) return true;
+        return false;
+    }
     return wrap_ && calcWrap_G(matter, state).wraps;
+}
+
+BundlePath::BundlePath(std::vector<Station> points_B, const BundleWrap& wrap) : BundlePath(std::move(points_B)) {
+    if (!(wrap.cylinder_W.radius > 0) || !std::isfinite(wrap.cylinder_W.radius))
+        throw InputError("a bundle path's wrap cylinder needs a positive radius");
+    if (!(wrap.cylinder_W.axis.norm() > 0)) throw InputError("a bundle path's wrap cylinder axis is zero");
+    segment_wrap_ = wrap;
+}
+
+std::vector<WrapPath> BundlePath::calcSegments_G(const SimTK::SimbodyMatterSubsystem& matter,
+                                                 const SimTK::State& state) const {
+    if (wrap_) return {calcWrap_G(matter, state)};
+    const std::vector<Vec3> p_G = calcPoints_G(matter, state);
+    std::vector<WrapPath> segments;
+    segments.reserve(p_G.size() - 1);
+    const SimTK::Transform X_GW =
+        segment_wrap_ ? matter.getMobilizedBody(segment_wrap_->body).getBodyTransform(state) : SimTK::Transform();
+    for (std::size_t i = 1; i < p_G.size(); ++i) {
+        WrapPath w;
+        const Vec3 d = p_G[i] - p_G[i - 1];
+        if (!(d.norm() > 0)) {
+            segments.push_back(w);
+            continue;
+        }
+        if (!segment_wrap_) {
+            w.length = d.norm();
+            w.u_I = d / w.length;
+            w.u_O = -w.u_I;
+            segments.push_back(w);
+            continue;
+        }
+        w = calcCylinderWrap(~X_GW * p_G[i - 1], ~X_GW * p_G[i], segment_wrap_->cylinder_W);
+        w.u_I = X_GW.R() * w.u_I;
+        w.u_O = X_GW.R() * w.u_O;
+        w.p_TI = X_GW * w.p_TI;
+        w.p_TO = X_GW * w.p_TO;
+        w.p_arc_mid = X_GW * w.p_arc_mid;
+        segments.push_back(w);
+    }
+    return segments;
+}
+
+Vec3 BundlePath::calcEndDirection_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
+    if (!wrap_ && !segment_wrap_) {
+        const std::vector<Vec3> p = calcPoints_G(matter, state);
+        const Vec3 d = p[p.size() - 2] - p.back();
+        const double n = d.norm();
+        return n > 0 ? d / n : Vec3(0);
+    }
+    return calcSegments_G(matter, state).back().u_O;
 }
 
 std::vector<Vec3> BundlePath::calcPoints_G(const SimTK::SimbodyMatterSubsystem& matter,
@@ -48,6 +105,11 @@ std::vector<Vec3> BundlePath::calcPoints_G(const SimTK::SimbodyMatterSubsystem& 
 }
 
 double BundlePath::calcLength(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
+    if (segment_wrap_) {
+        double length = 0;
+        for (const WrapPath& w : calcSegments_G(matter, state)) length += w.length;
+        return length;
+    }
     if (wrap_) return calcWrap_G(matter, state).length;
     auto location_G = [&](const Station& s) {
         return matter.getMobilizedBody(s.first).findStationLocationInGround(state, s.second);
@@ -64,6 +126,24 @@ double BundlePath::calcLength(const SimTK::SimbodyMatterSubsystem& matter, const
 
 double BundlePath::calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter,
                                         const SimTK::State& state) const {
+    if (segment_wrap_) {  // -(u_A . v_A + u_B . v_B), velocities relative to the wrap body W
+        const std::vector<WrapPath> segments = calcSegments_G(matter, state);
+        const auto& body_W = matter.getMobilizedBody(segment_wrap_->body);
+        const SimTK::Transform& X_GW = body_W.getBodyTransform(state);
+        auto velocityRelativeToW_G = [&](const Station& s) {
+            const auto& b = matter.getMobilizedBody(s.first);
+            const Vec3 p_G = b.findStationLocationInGround(state, s.second);
+            return b.findStationVelocityInGround(state, s.second) -
+                   body_W.findStationVelocityInGround(state, ~X_GW * p_G);
+        };
+        double speed = 0;
+        for (std::size_t i = 1; i < points_B_.size(); ++i) {
+            const WrapPath& w = segments[i - 1];
+            if (!(w.length > 0)) continue;
+            speed -= ~w.u_I * velocityRelativeToW_G(points_B_[i - 1]) + ~w.u_O * velocityRelativeToW_G(points_B_[i]);
+        }
+        return speed;
+    }
     if (wrap_) {
         // L depends on the end points seen from the cylinder's body C, dL = -u_I . dp_I - u_O . dp_O there: the
         // end points' velocities relative to the points of C they pass over.
@@ -100,6 +180,26 @@ double BundlePath::calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& mat
 void BundlePath::applyTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                               double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
     if (tension == 0) return;
+    if (segment_wrap_) {
+        const std::vector<WrapPath> segments = calcSegments_G(matter, state);
+        const auto& body_W = matter.getMobilizedBody(segment_wrap_->body);
+        const SimTK::Transform& X_GW = body_W.getBodyTransform(state);
+        for (std::size_t i = 1; i < points_B_.size(); ++i) {
+            const WrapPath& w = segments[i - 1];
+            if (!(w.length > 0)) continue;
+            const auto& [body_a, p_A] = points_B_[i - 1];
+            const auto& [body_b, p_B] = points_B_[i];
+            if (!w.wraps && body_a == body_b) continue;  // internal to one body: the pair cancels
+            if (w.wraps && body_a == body_b && body_a == segment_wrap_->body) continue;
+            const Vec3 f_A_G = tension * w.u_I, f_B_G = tension * w.u_O;
+            matter.getMobilizedBody(body_a).applyForceToBodyPoint(state, p_A, f_A_G, bodyForces);
+            matter.getMobilizedBody(body_b).applyForceToBodyPoint(state, p_B, f_B_G, bodyForces);
+            if (!w.wraps) continue;
+            body_W.applyForceToBodyPoint(state, ~X_GW * w.p_TI, -f_A_G, bodyForces);
+            body_W.applyForceToBodyPoint(state, ~X_GW * w.p_TO, -f_B_G, bodyForces);
+        }
+        return;
+    }
     if (wrap_) {
         const WrapPath w = calcWrap_G(matter, state);
         const auto& [body_I, p_I] = points_B_[0];

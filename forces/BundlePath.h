@@ -24,6 +24,17 @@ struct BodyWrapCylinder {
     double radius = 0;
 };
 
+// A cylinder fixed in a mobilized body W that the segments of a path of any number of points wrap over (centre and
+// axis in W's frame, m): every segment whose straight line would pass through the cylinder runs along its geodesic
+// instead (tangent - helical arc - tangent, CylinderWrap.h, computed in W's frame); its length is the geodesic's,
+// its lengthening speed -(u_A . v_A + u_B . v_B) with the end points' velocities relative to W, and a tension T
+// pulls each end point toward its tangent point (T u) while W receives -T u at each tangent point (zero net force
+// and moment; the frictionless arc takes no moment about the axis). Used by HillMuscle's wrap_cylinder.
+struct BundleWrap {
+    SimTK::MobilizedBodyIndex body;
+    WrapCylinder cylinder_W;
+};
+
 class BundlePath {
 public:
     using Station = std::pair<SimTK::MobilizedBodyIndex, SimTK::Vec3>;  // body, p_BS (m)
@@ -36,11 +47,23 @@ public:
     // points and a positive radius and nonzero axis.
     BundlePath(std::vector<Station> points_B, const BodyWrapCylinder& wrap);
 
+    // Any number (>= 2) of points whose segments wrap over `wrap` (see BundleWrap). Throws InputError for fewer
+    // than two points, a radius not positive or a zero axis.
+    BundlePath(std::vector<Station> points_B, const BundleWrap& wrap);
+
     const std::vector<Station>& stations() const { return points_B_; }
+    const std::optional<BundleWrap>& segmentWrap() const { return segment_wrap_; }
+    // Each segment's line in ground (Position stage): a WrapPath with positions and directions expressed in G
+    // (wraps = false and u_I = -u_O along the chord when it runs straight; length 0 for coincident points).
+    std::vector<WrapPath> calcSegments_G(const SimTK::SimbodyMatterSubsystem& matter,
+                                         const SimTK::State& state) const;
+    // Unit direction (ground) of the pull on the last station: toward the previous point, or toward the tangent
+    // point when the last segment wraps; zero if the last two points coincide. Position stage.
+    SimTK::Vec3 calcEndDirection_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
     const std::optional<BodyWrapCylinder>& wrapCylinder() const { return wrap_; }
     // The wrapped path in ground (Position stage); requires a wrap cylinder.
     WrapPath calcWrap_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
-    // True while the path touches its cylinder (false without one).
+    // True while the path touches its cylinder, or any segment its BundleWrap's (false without either).
     bool isWrapping(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
 
     // Positions of the path points in ground (state realized to Position).
@@ -58,6 +81,7 @@ public:
 private:
     std::vector<Station> points_B_;
     std::optional<BodyWrapCylinder> wrap_;
+    std::optional<BundleWrap> segment_wrap_;
 };
 
 }  // namespace trochlea

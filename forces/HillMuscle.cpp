@@ -30,6 +30,23 @@ std::vector<BundlePath::Station> stationsOf(const MuscleDescription& muscle,
     return stations;
 }
 
+std::optional<BundleWrap> wrapOf(const MuscleDescription& muscle,
+                                 const std::array<SimTK::MobilizedBodyIndex, 3>& bodyIndexById) {
+    if (!muscle.wrap_cylinder) return std::nullopt;
+    const SimTK::MobilizedBodyIndex femur = bodyIndexById.at(static_cast<int>(BodyId::Femur));
+    check(femur.isValid(), muscle.name, "a wrap cylinder needs the femur's mobilized body");
+    const FemoralWrapCylinder& c = *muscle.wrap_cylinder;
+    check(std::isfinite(c.radius) && c.radius > 0, muscle.name, "wrap cylinder radius must be positive");
+    check(c.axis_F.norm() > 0, muscle.name, "wrap cylinder axis is zero");
+    return BundleWrap{femur, WrapCylinder{c.centre_F, c.axis_F, c.radius}};
+}
+
+BundlePath pathOf(const MuscleDescription& muscle, const std::array<SimTK::MobilizedBodyIndex, 3>& bodyIndexById) {
+    std::vector<BundlePath::Station> stations = stationsOf(muscle, bodyIndexById);
+    const std::optional<BundleWrap> wrap = wrapOf(muscle, bodyIndexById);
+    return wrap ? BundlePath(std::move(stations), *wrap) : BundlePath(std::move(stations));
+}
+
 }  // namespace
 
 HillMuscle::HillMuscle(const SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
@@ -39,7 +56,7 @@ HillMuscle::HillMuscle(const SimTK::GeneralForceSubsystem& forces, const SimTK::
     : forces_(forces),
       matter_(matter),
       name_(muscle.name),
-      path_(stationsOf(muscle, bodyIndexById)),
+      path_(pathOf(muscle, bodyIndexById)),
       max_isometric_force_(muscle.max_isometric_force),
       optimal_fibre_length_(muscle.optimal_fiber_length),
       tendon_slack_length_(muscle.tendon_slack_length),

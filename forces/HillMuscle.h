@@ -60,8 +60,11 @@ public:
     virtual double calcActivation(const SimTK::State& state, const HillMuscle& muscle) const = 0;
 };
 
-// The path is straight segments between its points: a description's wrap_surfaces are not used yet, and an
-// imported Millard2012 muscle gets Thelen's curves here (its parameters keep their meaning).
+// The path is straight segments between its points or, with the description's wrap_cylinder (fixed in the femur),
+// geodesics over that cylinder where a segment would pass through it (BundlePath.h); length, lengthening speed,
+// moment arms and the applied forces (the femur takes the wrap's reaction) all follow the wrapped path. The
+// description's imported wrap_surfaces are not used, and an imported Millard2012 muscle gets Thelen's curves here
+// (its parameters keep their meaning).
 class HillMuscle : public SimTK::Force::Custom::Implementation {
 public:
     // `forces` is the GeneralForceSubsystem the Force::Custom holding this implementation is added to (its state

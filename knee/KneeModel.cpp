@@ -5,6 +5,7 @@
 #include "engine/Error.h"
 #include "knee/KneeCoordinates.h"
 #include "knee/ReferencePose.h"
+#include "forces/MuscleLineOfAction.h"
 #include "contact/HertzLaw.h"
 #include "contact/PfMeshContact.h"
 
@@ -144,6 +145,8 @@ KneeModel::KneeModel(ModelDescription description)
         tfContact_ = tf;
     }
 
+    // The bundles' resultant line of action (anatomy, QTAx or toward a point) is set at the reference pose.
+    desc_.muscles = aimMuscles(desc_.muscles, desc_.muscle_line_of_action, ref.X_FP, desc_.side);
     for (const MuscleDescription& m : desc_.muscles) {
         HillMuscleOptions o;
         o.activation = HillMuscleOptions::Activation::Given;

@@ -107,10 +107,9 @@ private:
                 capacity.push_back(0);
                 continue;
             }
-            const std::vector<SimTK::Vec3> p = m->path().calcPoints_G(knee_.matter(), s);
-            SimTK::Vec3 u = p[p.size() - 2] - p.back();  // the pull on the patella (insertion last)
-            const double n = u.norm();
-            const double c = n > 0 ? std::max(0.0, SimTK::dot(u / n, u_Q)) : 0.0;
+            // The pull on the patella (insertion last), along the wrapped path.
+            const SimTK::Vec3 u = m->path().calcEndDirection_G(knee_.matter(), s);
+            const double c = std::max(0.0, SimTK::dot(u, u_Q));
             const double t0 = m->calcTensionAt(s, 0);
             capacity.push_back((m->calcTensionAt(s, 1) - t0) * c);
             passive += t0 * c;

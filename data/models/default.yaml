@@ -159,8 +159,8 @@ activity:
   type: sweep
   flexion_deg: {from: 0, to: 120, step: 1}
 
-# Hill-type quadriceps bundles (forces/HillMuscle.h). NOT USED BY THE KNEE YET: the sweep loads the patella with the
-# `quadriceps` line above; these wait for the squat activity (issue 5).
+# Hill-type quadriceps bundles (forces/HillMuscle.h), used by the squat activity (the sweep loads the patella with
+# the `quadriceps` line above).
 # F_max, optimal fibre length, tendon slack length and pennation: Rajagopal et al. 2016 (IEEE Trans Biomed Eng
 # 63:2068; the OpenSim model Rajagopal2015.osim: recfem_r, vasint_r, vaslat_r, vasmed_r). That model has one vastus
 # medialis: its F_max is split equally between the longus and obliquus bundles here (the project's choice), which keep
@@ -169,24 +169,25 @@ activity:
 # intermedius 6 deg lateral (along the femoral shaft), and femoral via points set the pull of the others: vastus
 # lateralis 14 deg lateral, medialis longus 15 deg medial, obliquus 49 deg medial (roughly the fibre angles reported
 # by Lieb & Perry 1968), their proximal segments along the shaft. Each origin sits at the distance that puts the
-# fibre at 0.75 optimal lengths in the reference pose (full extension). Straight segments: no wrapping over the
-# femoral component yet.
+# fibre at 0.75 optimal lengths in the reference pose (full extension). Wrapping: every bundle wraps over the
+# quadriceps section's cylinder (`wrap: quadriceps`, the femoral component's anterior-distal surface) where a
+# straight segment would pass through it in flexion; no bundle wraps in the reference pose.
 muscles:
   - {name: rectus_femoris, max_isometric_force_N: 2191.7, optimal_fibre_length_mm: 75.9, tendon_slack_length_mm: 448.5,
-     pennation_deg: 12.43,
+     pennation_deg: 12.43, wrap: quadriceps,
      path: [{body: femur, point_mm: [-31.2, 537.7, 25.9]}, {body: patella, point_mm: [8, 21, 0]}]}
   - {name: vastus_intermedius, max_isometric_force_N: 1697.4, optimal_fibre_length_mm: 99.3,
-     tendon_slack_length_mm: 202.2, pennation_deg: 3.62,
+     tendon_slack_length_mm: 202.2, pennation_deg: 3.62, wrap: quadriceps,
      path: [{body: femur, point_mm: [6.3, 313.8, 28.5]}, {body: patella, point_mm: [6, 21, 0]}]}
   - {name: vastus_lateralis, max_isometric_force_N: 5148.8, optimal_fibre_length_mm: 99.4,
-     tendon_slack_length_mm: 220.6, pennation_deg: 14.49,
+     tendon_slack_length_mm: 220.6, pennation_deg: 14.49, wrap: quadriceps,
      path: [{body: femur, point_mm: [4, 324.8, 46.7]}, {body: femur, point_mm: [45.6, 88.8, 21.9]},
             {body: patella, point_mm: [6, 19, 10]}]}
   - {name: vastus_medialis_longus, max_isometric_force_N: 1373.9, optimal_fibre_length_mm: 96.8,
-     tendon_slack_length_mm: 199.9, pennation_deg: 24.19,
+     tendon_slack_length_mm: 199.9, pennation_deg: 24.19, wrap: quadriceps,
      path: [{body: femur, point_mm: [9.2, 295, 0.9]}, {body: femur, point_mm: [45.6, 88.6, -20.8]},
             {body: patella, point_mm: [6, 19, -8]}]}
   - {name: vastus_medialis_obliquus, max_isometric_force_N: 1373.9, optimal_fibre_length_mm: 96.8,
-     tendon_slack_length_mm: 199.9, pennation_deg: 24.19,
+     tendon_slack_length_mm: 199.9, pennation_deg: 24.19, wrap: quadriceps,
      path: [{body: femur, point_mm: [9, 277.9, -22]}, {body: femur, point_mm: [48, 56.8, -45.2]},
             {body: patella, point_mm: [4, 12, -19]}]}
