@@ -85,7 +85,9 @@ int runCommand(const std::vector<std::string>& args) {
         "activity to run (default: the model's activity.type): sweep (quasi-static flexion, patella, and with "
         "--tibia free also the tibia, in equilibrium at each angle); passive-flexion (dynamic: tibial flexion "
         "prescribed at constant speed, constant quadriceps force); seated-extension (dynamic: femur horizontal, "
-        "tibia-foot under gravity, the quadriceps force tracks flexion FROM -> TO -> FROM)")(
+        "tibia-foot under gravity, the quadriceps force tracks flexion FROM -> TO -> FROM); squat (dynamic: knee rig, "
+        "ankle load of a share of body weight on the hip-ankle line, the Hill quadriceps bundles' activations track "
+        "flexion FROM -> TO -> FROM, default 0 -> 90 -> 0)")(
         "flexion", po::value<std::string>(&flexion),
         "flexion range FROM:TO:STEP in degrees (dynamic activities: FROM:TO; default: the model's "
         "activity.flexion_deg when it is for this activity, else the activity's own)")(
