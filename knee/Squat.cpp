@@ -163,7 +163,7 @@ Squat::Squat(const ModelDescription& m, const SquatSettings& s) : squat_(s) {
     settings_.duration_s = profile_.duration();
     settings_.sample_interval_s = m.activity.sample_interval;
     settings_.stop_on_lift_off = m.activity.stop_on_lift_off;
-    settings_.integrator = m.activity.integrator;
+    settings_.integrator = m.activity.integrator_given ? m.activity.integrator : Squat::kDefaultIntegrator;
     settings_.accuracy = m.activity.accuracy;
 }
 

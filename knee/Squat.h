@@ -48,6 +48,10 @@ public:
     const SquatSettings& settings() const { return squat_; }
 
     static constexpr double kTableStepDeg = 1;
+    // bdf2 (DynamicRun.h): on the built-in knee's full squat 3,395 steps / 10,083 force evaluations and 6.5 s user on one
+    // core, against 108,046 / 254,724 and 35.8 s with SemiExplicitEuler2; over 0 -> 30 -> 0 the PF forces of the two
+    // agree within 2.3 N of an 859 N peak.
+    static constexpr const char* kDefaultIntegrator = "bdf2";
 
 private:
     SquatSettings squat_;
