@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 namespace trochlea {
 
 namespace {
@@ -54,6 +56,41 @@ std::optional<double> parseFinite(const std::string& s) {
     return v;
 }
 
+// Counts the documents of a YAML stream and notes where each starts. yaml-cpp 0.7's LoadAll never returns when a
+// document cannot consume its first token (a stream starting with ',': jbeder/yaml-cpp issue 1040, fixed upstream
+// by pull request 1319): the parser then reports document after document at the same place. This scan stops at the
+// first document that starts where the previous one did.
+class DocumentScan : public YAML::EventHandler {
+public:
+    std::vector<YAML::Mark> starts;
+    void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+    bool stalled() const { return starts.size() >= 2 && starts.back().pos == starts[starts.size() - 2].pos; }
+};
+
+// Throws InputError (file, line) where yaml-cpp would loop forever; YAML exceptions propagate to the caller.
+void rejectStallingStream(const std::string& text, const std::string& file) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentScan scan;
+    while (parser.HandleNextDocument(scan)) {
+        if (!scan.stalled()) continue;
+        const YAML::Mark& m = scan.starts.back();
+        const std::size_t pos = static_cast<std::size_t>(std::max(0, m.pos));
+        const std::string found = pos < text.size() ? std::string("'") + text[pos] + "'" : "the end of the file";
+        throw InputError(file, m.line + 1, "",
+                         "YAML syntax error at column " + std::to_string(m.column + 1) + ": unexpected " + found +
+                             " where a document's content should start");
+    }
+}
+
 int lineOf(const YAML::Node& n, int fallback) {
     const YAML::Mark m = n.Mark();
     return m.is_null() || m.line < 0 ? fallback : m.line + 1;
@@ -66,6 +103,7 @@ int lineOf(const YAML::Node& n, int fallback) {
 YAML::Node parseYamlText(const std::string& text, const std::string& file) {
     std::vector<YAML::Node> docs;
     try {
+        rejectStallingStream(text, file);
         docs = YAML::LoadAll(text);
     } catch (const YAML::Exception& e) {
         const int line = e.mark.is_null() || e.mark.line < 0 ? 0 : e.mark.line + 1;

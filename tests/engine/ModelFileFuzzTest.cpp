@@ -1,5 +1,6 @@
 // Fuzz-style robustness of the model-file reader: truncated and mutated default files either parse or give an
 // InputError, never another exception or a crash.
+#include <algorithm>
 #include <random>
 
 #include "ModelFileTestUtil.h"
@@ -53,6 +54,23 @@ TEST(ModelFileFuzz, MutatedDefaultEitherParsesOrThrowsInputError) {
     }
     EXPECT_EQ(out.parsed + out.input_errors, 300);
     EXPECT_GT(out.input_errors, 0);
+}
+
+// The single-byte mutation that once hung yaml-cpp 0.7 (LoadAll without end): a ',' replacing the first letter of
+// the first key. It must be an InputError on that line.
+TEST(ModelFileFuzz, CommaAtTheFirstKeyIsALocatedError) {
+    std::string t = test::defaultModelText();
+    const std::size_t at = t.find("\nname:");
+    ASSERT_NE(at, std::string::npos);
+    t[at + 1] = ',';
+    const int line = 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<long>(at) + 1, '\n'));
+    try {
+        parseModel(t, "fuzz.yaml", test::defaultModelDir());
+        ADD_FAILURE() << "parsed";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("fuzz.yaml:" + std::to_string(line) + ": YAML syntax error", 0), 0u)
+            << e.what();
+    }
 }
 
 TEST(ModelFileFuzz, MutatedMusclesSectionEitherParsesOrThrowsInputError) {

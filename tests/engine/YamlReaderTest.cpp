@@ -109,5 +109,18 @@ TEST(YamlReader, SyntaxErrorsAndNonMappings) {
               "s.yaml:1: key 'a': expected a number in N, got nothing");
 }
 
+// yaml-cpp 0.7's LoadAll loops without end (allocating until out of memory) on a stream whose document starts with
+// a ','; the reader must answer with a located error instead. Each input below hung before the guard.
+TEST(YamlReader, StrayCommaAtADocumentStartIsAnErrorNotAHang) {
+    EXPECT_EQ(errorOf([] { parseYamlText(",\nb\n", "s.yaml"); }),
+              "s.yaml:1: YAML syntax error at column 1: unexpected ',' where a document's content should start");
+    EXPECT_EQ(errorOf([] { parseYamlText("# comment\n# another\n,ame: knee\nside: right\n", "s.yaml"); }),
+              "s.yaml:3: YAML syntax error at column 1: unexpected ',' where a document's content should start");
+    // Well-formed streams are untouched: one document parses, two are still counted.
+    EXPECT_NO_THROW(parseYamlText("a: 1\nb: [1, 2]\n", "s.yaml"));
+    EXPECT_EQ(errorOf([] { parseYamlText("a: 1\n---\nb: 2\n", "s.yaml"); }),
+              "s.yaml:3: expected one YAML document, found 2");
+}
+
 }  // namespace
 }  // namespace trochlea
