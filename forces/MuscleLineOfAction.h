@@ -23,7 +23,8 @@ struct MuscleResultant {
 MuscleResultant calcMuscleResultant(const std::vector<MuscleDescription>& muscles, const SimTK::Transform& X_FP);
 
 // QTAx of a direction (rad): its angle from +Y in the frontal (Y-Z) plane, lateral positive (+Z on a right knee,
-// -Z on a left one), the convention of the single-line quadriceps study (data/studies/michaud_*.yaml).
+// -Z on a left one), the convention of the single-line quadriceps study (data/studies/michaud_*.yaml). Michaud
+// et al.'s "axial plane" is their seated rig's horizontal plane with the femur horizontal: the same Y-Z plane.
 double qtaxOf(const SimTK::Vec3& direction_F, Side side);
 
 // The muscles re-aimed for `line`: Anatomy returns them unchanged. Qtax: the target direction keeps the anatomical
