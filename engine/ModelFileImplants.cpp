@@ -33,17 +33,24 @@ void require(bool ok, YamlMap& map, const std::string& key, const std::string& m
     map.fail(map.childKey(key) + ": " + message);
 }
 
-MeshSource parseMeshSource(YamlMap mesh, const Context& ctx) {
-    MeshSource s;
-    s.kind = MeshSource::Kind::File;
-    const YamlValue file = mesh.at("file", "a path to a mesh file (STL, OBJ, PLY)");
+}  // namespace
+
+std::string existingFile(const YamlValue& file, const Context& ctx, const std::string& what) {
     fs::path p(file.text());
     if (p.is_relative()) p = fs::path(ctx.base_dir) / p;
     std::error_code ec;
     const fs::path abs = fs::absolute(p, ec).lexically_normal();
-    if (!fs::exists(abs, ec)) file.fail("mesh file '" + abs.string() + "' does not exist");
-    if (!fs::is_regular_file(abs, ec)) file.fail("expected a mesh file, but '" + abs.string() + "' is not a file");
-    s.path = abs.string();
+    if (!fs::exists(abs, ec)) file.fail(what + " '" + abs.string() + "' does not exist");
+    if (!fs::is_regular_file(abs, ec)) file.fail("expected a file, but " + what + " '" + abs.string() + "' is not a file");
+    return abs.string();
+}
+
+namespace {
+
+MeshSource parseMeshSource(YamlMap mesh, const Context& ctx) {
+    MeshSource s;
+    s.kind = MeshSource::Kind::File;
+    s.path = existingFile(mesh.at("file", "a path to a mesh file (STL, OBJ, PLY)"), ctx, "mesh file");
     s.unit_to_m = mesh.choice("unit", {"m", "mm"}) == "m" ? 1.0 : 1e-3;
     const Vec3 origin = mesh.vec3("origin_mm", "mm", Vec3(0)) * units::kMmToM;
     const Vec3 r = mesh.vec3("rotation_deg", "deg", Vec3(0)) * units::kDegToRad;

@@ -15,6 +15,10 @@ struct Context {
     std::string base_dir;  // mesh paths are relative to this directory
 };
 
+// The absolute, normalised path of the existing regular file named by `file` (relative paths are relative to
+// ctx.base_dir); fails at `file` with "<what> '<path>' does not exist" or "... is not a file".
+std::string existingFile(const YamlValue& file, const Context& ctx, const std::string& what);
+
 // Optional length (mm in the file, default in m) and angle (deg in the file, default in rad); range in file units.
 double lengthMm(YamlMap& map, const std::string& key, const NumberRange& range, double default_m);
 double angleDeg(YamlMap& map, const std::string& key, const NumberRange& range, double default_rad);

@@ -2,14 +2,12 @@
 // N/m^exponent, s/m out), its patellar sphere and its points (inline [x, y, z, nx, ny, nz] in mm, a CSV file, or
 // the femoral component's vertices).
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "engine/ModelFileSections.h"
 #include "engine/Units.h"
 
-namespace fs = std::filesystem;
 
 namespace trochlea::modelfile {
 
@@ -113,13 +111,8 @@ CartilageSeparatorModel parseSeparator(YamlMap sep, const Context& ctx) {
         }
     } else if (source == "points_file") {
         m.source = CartilageSeparatorModel::Points::Given;
-        const YamlValue file = sep.at("points_file", "a CSV file x_mm,y_mm,z_mm,nx,ny,nz");
-        fs::path p(file.text());
-        if (p.is_relative()) p = fs::path(ctx.base_dir) / p;
-        std::error_code ec;
-        const fs::path abs = fs::absolute(p, ec).lexically_normal();
-        if (!fs::is_regular_file(abs, ec)) file.fail("separator points file '" + abs.string() + "' does not exist");
-        m.points = readSeparatorPointsCsv(abs.string());
+        m.points = readSeparatorPointsCsv(
+            existingFile(sep.at("points_file", "a CSV file x_mm,y_mm,z_mm,nx,ny,nz"), ctx, "separator points file"));
     } else {
         sep.at("points_from", "").choice({"femoral_component"});
         m.source = CartilageSeparatorModel::Points::FemoralComponent;
