@@ -159,9 +159,9 @@ struct PathPoint {
     Vec3 station_B{0};  // m, in the body frame
 };
 
-// An analytic cylinder fixed in a body that a two-point bundle wraps over (forces/CylinderWrap.h: the shorter way
-// around, only while the straight line would cut it): a point on the axis and the axis direction in the body
-// frame, and the radius (m).
+// An analytic cylinder fixed in a body that a bundle's path segments wrap over (forces/CylinderWrap.h: each segment
+// the shorter way around, only while its straight line would cut it): a point on the axis and the axis direction
+// in the body frame, and the radius (m).
 struct BundleWrapCylinder {
     BodyId body = BodyId::Tibia;
     Vec3 centre_B{0};
@@ -183,7 +183,7 @@ struct BundleDescription {
     double transition_strain = 0.06;      // Blankevoort only
     double damping = 0.003;               // Blankevoort: N s (per unit strain rate); SpringDamper: N s/m
     std::vector<std::string> wrap_surfaces;  // names in ModelDescription::wrap_surfaces (not yet used by forces)
-    std::optional<BundleWrapCylinder> wrap_cylinder;  // the model file's `wrap:` (two-point paths only)
+    std::optional<BundleWrapCylinder> wrap_cylinder;  // the model file's `wrap:` (every segment may wrap)
 };
 
 // A cylinder fixed in the femur that a muscle's path wraps over (CylinderWrap.h): centre and axis in the femur

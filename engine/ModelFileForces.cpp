@@ -81,9 +81,6 @@ BundleDescription parseBundle(YamlMap b) {
     const YamlValue path_v = b.at("path", "a sequence of at least 2 points {body, point_mm}");
     d.path = parsePath(path_v);
     if (auto w = b.optionalMap("wrap")) {
-        if (d.path.size() != 2)
-            w->fail("a wrap cylinder needs a path of exactly two points (origin and insertion), got " +
-                    std::to_string(d.path.size()));
         BundleWrapCylinder c;
         c.body = bodyFromName(w->choice("body", {"femur", "tibia", "patella"}));
         c.centre_B = w->vec3("centre_mm", "mm") * units::kMmToM;

@@ -29,13 +29,9 @@ BundlePath pathOf(const BundleDescription& bundle, const std::array<SimTK::Mobil
     std::vector<BundlePath::Station> stations = stationsOf(bundle, bodyIndexById);
     if (!bundle.wrap_cylinder) return BundlePath(std::move(stations));
     const BundleWrapCylinder& w = *bundle.wrap_cylinder;
-    BodyWrapCylinder c;
-    c.body = bodyIndexById.at(static_cast<int>(w.body));
+    const BundleWrap c{bodyIndexById.at(static_cast<int>(w.body)), WrapCylinder{w.centre_B, w.axis_B, w.radius}};
     if (!c.body.isValid())
         throw InputError("bundle '" + bundle.name + "': no mobilized body for the wrap cylinder's " + bodyName(w.body));
-    c.centre_B = w.centre_B;
-    c.axis_B = w.axis_B;
-    c.radius = w.radius;
     try {
         return BundlePath(std::move(stations), c);
     } catch (const InputError& e) {

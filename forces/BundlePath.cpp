@@ -20,29 +20,11 @@ BundlePath::BundlePath(std::vector<Station> points_B) : points_B_(std::move(poin
         throw InputError("a bundle path needs at least two points, got " + std::to_string(points_B_.size()));
 }
 
-BundlePath::BundlePath(std::vector<Station> points_B, const BodyWrapCylinder& wrap) : BundlePath(std::move(points_B)) {
-    if (points_B_.size() != 2)
-        throw InputError("a wrapping bundle path needs exactly two points, got " + std::to_string(points_B_.size()));
-    if (!(wrap.radius > 0) || !(wrap.axis_B.norm() > 0))
-        throw InputError("a wrap cylinder needs a positive radius and a nonzero axis");
-    wrap_ = wrap;
-}
-
-WrapPath BundlePath::calcWrap_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
-    const SimTK::Transform& X_GC = matter.getMobilizedBody(wrap_->body).getBodyTransform(state);
-    const WrapCylinder cylinder_G{X_GC * wrap_->centre_B, X_GC.R() * wrap_->axis_B, wrap_->radius};
-    const Vec3 p_I = matter.getMobilizedBody(points_B_[0].first).findStationLocationInGround(state, points_B_[0].second);
-    const Vec3 p_O = matter.getMobilizedBody(points_B_[1].first).findStationLocationInGround(state, points_B_[1].second);
-    return calcCylinderWrap(p_I, p_O, cylinder_G);
-}
-
 bool BundlePath::isWrapping(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
-    if (segment_wrap_) {
-        for (const WrapPath& w : calcSegments_G(matter, state))
-            if (w.wraps) return true;
-        return false;
-    }
-    return wrap_ && calcWrap_G(matter, state).wraps;
+    if (!segment_wrap_) return false;
+    for (const WrapPath& w : calcSegments_G(matter, state))
+        if (w.wraps) return true;
+    return false;
 }
 
 BundlePath::BundlePath(std::vector<Station> points_B, const BundleWrap& wrap) : BundlePath(std::move(points_B)) {
@@ -54,7 +36,6 @@ BundlePath::BundlePath(std::vector<Station> points_B, const BundleWrap& wrap) : 
 
 std::vector<WrapPath> BundlePath::calcSegments_G(const SimTK::SimbodyMatterSubsystem& matter,
                                                  const SimTK::State& state) const {
-    if (wrap_) return {calcWrap_G(matter, state)};
     const std::vector<Vec3> p_G = calcPoints_G(matter, state);
     std::vector<WrapPath> segments;
     segments.reserve(p_G.size() - 1);
@@ -86,7 +67,7 @@ std::vector<WrapPath> BundlePath::calcSegments_G(const SimTK::SimbodyMatterSubsy
 }
 
 Vec3 BundlePath::calcEndDirection_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const {
-    if (!wrap_ && !segment_wrap_) {
+    if (!segment_wrap_) {
         const std::vector<Vec3> p = calcPoints_G(matter, state);
         const Vec3 d = p[p.size() - 2] - p.back();
         const double n = d.norm();
@@ -110,7 +91,6 @@ double BundlePath::calcLength(const SimTK::SimbodyMatterSubsystem& matter, const
         for (const WrapPath& w : calcSegments_G(matter, state)) length += w.length;
         return length;
     }
-    if (wrap_) return calcWrap_G(matter, state).length;
     auto location_G = [&](const Station& s) {
         return matter.getMobilizedBody(s.first).findStationLocationInGround(state, s.second);
     };
@@ -141,22 +121,6 @@ double BundlePath::calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& mat
             const WrapPath& w = segments[i - 1];
             if (!(w.length > 0)) continue;
             speed -= ~w.u_I * velocityRelativeToW_G(points_B_[i - 1]) + ~w.u_O * velocityRelativeToW_G(points_B_[i]);
-        }
-        return speed;
-    }
-    if (wrap_) {
-        // L depends on the end points seen from the cylinder's body C, dL = -u_I . dp_I - u_O . dp_O there: the
-        // end points' velocities relative to the points of C they pass over.
-        const WrapPath w = calcWrap_G(matter, state);
-        const auto& bc = matter.getMobilizedBody(wrap_->body);
-        double speed = 0;
-        const Vec3 u[2] = {w.u_I, w.u_O};
-        for (int i = 0; i < 2; ++i) {
-            const auto& b = matter.getMobilizedBody(points_B_[i].first);
-            const Vec3 p_G = b.findStationLocationInGround(state, points_B_[i].second);
-            const Vec3 v_G = b.findStationVelocityInGround(state, points_B_[i].second);
-            const Vec3 vC_G = bc.findStationVelocityInGround(state, bc.findStationAtGroundPoint(state, p_G));
-            speed -= ~u[i] * (v_G - vC_G);
         }
         return speed;
     }
@@ -197,19 +161,6 @@ void BundlePath::applyTension(const SimTK::SimbodyMatterSubsystem& matter, const
             if (!w.wraps) continue;
             body_W.applyForceToBodyPoint(state, ~X_GW * w.p_TI, -f_A_G, bodyForces);
             body_W.applyForceToBodyPoint(state, ~X_GW * w.p_TO, -f_B_G, bodyForces);
-        }
-        return;
-    }
-    if (wrap_) {
-        const WrapPath w = calcWrap_G(matter, state);
-        const auto& [body_I, p_I] = points_B_[0];
-        const auto& [body_O, p_O] = points_B_[1];
-        matter.getMobilizedBody(body_I).applyForceToBodyPoint(state, p_I, tension * w.u_I, bodyForces);
-        matter.getMobilizedBody(body_O).applyForceToBodyPoint(state, p_O, tension * w.u_O, bodyForces);
-        if (w.wraps) {  // the cord pulls the cylinder toward its two straight segments
-            const auto& bc = matter.getMobilizedBody(wrap_->body);
-            bc.applyForceToBodyPoint(state, bc.findStationAtGroundPoint(state, w.p_TI), -tension * w.u_I, bodyForces);
-            bc.applyForceToBodyPoint(state, bc.findStationAtGroundPoint(state, w.p_TO), -tension * w.u_O, bodyForces);
         }
         return;
     }

@@ -1,5 +1,5 @@
 // A bundle's path: stations fixed in mobilized bodies (origin, via points, insertion) joined by straight segments,
-// or two stations wrapping over an analytic cylinder fixed in a body (CylinderWrap.h).
+// each of which may wrap over an analytic cylinder fixed in a body (CylinderWrap.h). Ligaments and muscles share it.
 // Lengths in m, speeds in m/s, tension in N; stations in their body frames, results expressed in ground (_G).
 #pragma once
 
@@ -17,19 +17,13 @@ namespace trochlea {
 // Length (m) of the polyline through the given points (any one frame).
 double pathLength(const std::vector<SimTK::Vec3>& points);
 
-// A cylinder fixed in a mobilized body B: a point on its axis and the axis direction in B, the radius (m).
-struct BodyWrapCylinder {
-    SimTK::MobilizedBodyIndex body;
-    SimTK::Vec3 centre_B{0}, axis_B{0, 0, 1};
-    double radius = 0;
-};
-
 // A cylinder fixed in a mobilized body W that the segments of a path of any number of points wrap over (centre and
 // axis in W's frame, m): every segment whose straight line would pass through the cylinder runs along its geodesic
 // instead (tangent - helical arc - tangent, CylinderWrap.h, computed in W's frame); its length is the geodesic's,
 // its lengthening speed -(u_A . v_A + u_B . v_B) with the end points' velocities relative to W, and a tension T
 // pulls each end point toward its tangent point (T u) while W receives -T u at each tangent point (zero net force
-// and moment; the frictionless arc takes no moment about the axis). Used by HillMuscle's wrap_cylinder.
+// and moment; the frictionless arc takes no moment about the axis). Used by HillMuscle's wrap_cylinder and by the
+// ligaments' `wrap:` (BundleForce).
 struct BundleWrap {
     SimTK::MobilizedBodyIndex body;
     WrapCylinder cylinder_W;
@@ -41,12 +35,6 @@ public:
 
     // At least two points; throws InputError otherwise.
     explicit BundlePath(std::vector<Station> points_B);
-    // Two points wrapping over `wrap` (the shorter way around, while the straight line would cut the cylinder):
-    // tension along the two end segments on the end bodies, the cord's pull -T (u_I + u_O) on the cylinder's body
-    // (at the tangent points, so that its moment is the frictionless contact's). Throws InputError unless two
-    // points and a positive radius and nonzero axis.
-    BundlePath(std::vector<Station> points_B, const BodyWrapCylinder& wrap);
-
     // Any number (>= 2) of points whose segments wrap over `wrap` (see BundleWrap). Throws InputError for fewer
     // than two points, a radius not positive or a zero axis.
     BundlePath(std::vector<Station> points_B, const BundleWrap& wrap);
@@ -60,10 +48,7 @@ public:
     // Unit direction (ground) of the pull on the last station: toward the previous point, or toward the tangent
     // point when the last segment wraps; zero if the last two points coincide. Position stage.
     SimTK::Vec3 calcEndDirection_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
-    const std::optional<BodyWrapCylinder>& wrapCylinder() const { return wrap_; }
-    // The wrapped path in ground (Position stage); requires a wrap cylinder.
-    WrapPath calcWrap_G(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
-    // True while the path touches its cylinder, or any segment its BundleWrap's (false without either).
+    // True while any segment touches its BundleWrap's cylinder (false without one).
     bool isWrapping(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state) const;
 
     // Positions of the path points in ground (state realized to Position).
@@ -80,7 +65,6 @@ public:
 
 private:
     std::vector<Station> points_B_;
-    std::optional<BodyWrapCylinder> wrap_;
     std::optional<BundleWrap> segment_wrap_;
 };
 

@@ -45,13 +45,18 @@ Body::Rigid rigidBody(const trochlea::MassProperties& mp) {
     return Body::Rigid(SimTK::MassProperties(mp.mass_kg, mp.p_BCom, I_com.shiftFromMassCenter(mp.p_BCom, mp.mass_kg)));
 }
 
-// Length of a bundle's path in the reference pose: straight segments, or the wrap over its cylinder.
+// Length of a bundle's path in the reference pose: straight segments, each wrapping over the cylinder if it has one.
 double referenceLength(const ReferencePose& ref, const BundleDescription& b) {
     if (!b.wrap_cylinder) return ref.pathLength(b.path);
     const BundleWrapCylinder& w = *b.wrap_cylinder;
     const Transform X_FB = w.body == BodyId::Tibia ? ref.X_FT : w.body == BodyId::Patella ? ref.X_FP : Transform();
     const WrapCylinder cylinder_F{X_FB * w.centre_B, X_FB.R() * w.axis_B, w.radius};
-    return calcCylinderWrap(ref.stationInFemur(b.path.front()), ref.stationInFemur(b.path.back()), cylinder_F).length;
+    double length = 0;
+    for (std::size_t i = 1; i < b.path.size(); ++i) {
+        const Vec3 p_a = ref.stationInFemur(b.path[i - 1]), p_b = ref.stationInFemur(b.path[i]);
+        if ((p_b - p_a).norm() > 0) length += calcCylinderWrap(p_a, p_b, cylinder_F).length;
+    }
+    return length;
 }
 
 Transform permuted() { return Transform(bushingFramePermutation(), Vec3(0)); }

@@ -64,10 +64,22 @@ TEST(ModelFileBundleWrap, Misuse) {
         kMcl, "{body: tibia, point_mm: [4, -52, -30]}], wrap: {body: tibia, centre_mm: [0, -25, -16], axis: [1, 0, "
               "0], radius_mm: -1}}"));
     EXPECT_NE(r.find("ligaments[12].wrap.radius_mm"), std::string::npos) << r;
-    const std::string three = parseError(editedDefault(
-        kMcl, "{body: tibia, point_mm: [0, -20, -30]}, {body: tibia, point_mm: [4, -52, -30]}], wrap: {body: tibia, "
-              "centre_mm: [0, -25, -16], axis: [1, 0, 0], radius_mm: 19}}"));
-    EXPECT_NE(three.find("needs a path of exactly two points"), std::string::npos) << three;
+}
+
+// A path with a via point may wrap too (each segment over the same cylinder).
+TEST(ModelFileBundleWrap, ViaPointPathsMayWrap) {
+    const ModelDescription m = parseAsDefault(
+        editedDefault(kMcl, "{body: tibia, point_mm: [0, -20, -30]}, {body: tibia, point_mm: [4, -52, -30]}], wrap: "
+                            "{body: tibia, centre_mm: [0, -25, -16], axis: [1, 0, 0], radius_mm: 19}}"));
+    bool found = false;
+    for (const BundleDescription& b : m.bundles)
+        if (b.name == "MCL_central") {
+            found = true;
+            EXPECT_EQ(b.path.size(), 3u);
+            ASSERT_TRUE(b.wrap_cylinder.has_value());
+            EXPECT_NEAR(b.wrap_cylinder->radius, 0.019, 1e-15);
+        }
+    EXPECT_TRUE(found);
 }
 
 }  // namespace

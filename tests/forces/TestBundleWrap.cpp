@@ -1,4 +1,4 @@
-// A Blankevoort bundle wrapping over a cylinder fixed in a third body (BundlePath with a BodyWrapCylinder), in
+// A Blankevoort bundle wrapping over a cylinder fixed in a third body (BundlePath with a BundleWrap, as the model file's `wrap:` builds it), in
 // small Simbody systems of three bodies on pins about skew axes: the wrapped length against the closed form of a
 // geodesic over a cylinder, the end forces along the end segments (tangent to the cylinder), zero net force and
 // moment of all the element's body forces, and the generalized forces equal to -T dL/dq (moment arms) with dL/dq
@@ -95,7 +95,7 @@ TEST(BundleWrap, LengthIsTheClosedFormGeodesicAndSlackChecksStillApply) {
         const Vec3 p_I = rig.a.findStationLocationInGround(rig.state, d.path[0].station_B);
         const Vec3 p_O = rig.b.findStationLocationInGround(rig.state, d.path[1].station_B);
         const Transform& X_GC = rig.c.getBodyTransform(rig.state);
-        const WrapPath w = rig.bundle->path().calcWrap_G(rig.matter, rig.state);
+        const WrapPath w = rig.bundle->path().calcSegments_G(rig.matter, rig.state).front();
         ASSERT_TRUE(w.wraps) << q;
         ++wrapped;
         const double L = rig.bundle->calcLength(rig.state);
@@ -119,7 +119,7 @@ TEST(BundleWrap, EndForcesAlongTheTangentSegmentsAndZeroNetForceAndMoment) {
         Vector_<Vec3> particles;
         Vector mobility(rig.state.getNU(), 0.0);
         rig.bundle->calcForce(rig.state, F, particles, mobility);
-        const WrapPath w = rig.bundle->path().calcWrap_G(rig.matter, rig.state);
+        const WrapPath w = rig.bundle->path().calcSegments_G(rig.matter, rig.state).front();
         const Vec3 p_I = rig.a.findStationLocationInGround(rig.state, d.path[0].station_B);
         const Vec3 p_O = rig.b.findStationLocationInGround(rig.state, d.path[1].station_B);
         // The end bodies: tension along the segment toward the tangent point, the segment tangent to the
@@ -200,10 +200,32 @@ TEST(BundleWrap, StraightWhenTheLineMissesTheCylinder) {
     EXPECT_NEAR(rig.bundle->calcLength(rig.state), (p_O - p_I).norm(), 1e-15);
 }
 
-TEST(BundleWrap, RejectsAWrapOnAPathOfThreePoints) {
+// A via point: each segment wraps on its own. The first segment (origin to a via point, both on A) misses the
+// cylinder and is straight; the second (via point to the insertion) wraps; the length is their sum, and the
+// generalized forces still equal -T dL/dq.
+TEST(BundleWrap, ThreePointPathWrapsEachSegmentThatCutsTheCylinder) {
     BundleDescription d = wrappedBundle();
-    d.path.insert(d.path.begin() + 1, PathPoint{BodyId::Femur, Vec3(0.01, 0.02, 0.0)});
-    EXPECT_THROW(WrapRig(d, 0.08), InputError);
+    const Vec3 via_A(0.0, 0.035, 0.004);
+    d.path.insert(d.path.begin() + 1, PathPoint{BodyId::Femur, via_A});
+    WrapRig rig(d, 0.08);
+    int checked = 0;
+    for (const Vec3& q : Poses().q) {
+        rig.setQ(q);
+        const std::vector<WrapPath> segments = rig.bundle->path().calcSegments_G(rig.matter, rig.state);
+        ASSERT_EQ(segments.size(), 2u);
+        ASSERT_FALSE(segments[0].wraps) << q;
+        ASSERT_TRUE(segments[1].wraps) << q;
+        const Vec3 p_0 = rig.a.findStationLocationInGround(rig.state, d.path[0].station_B);
+        const Vec3 p_1 = rig.a.findStationLocationInGround(rig.state, via_A);
+        const Vec3 p_2 = rig.b.findStationLocationInGround(rig.state, d.path[2].station_B);
+        const Transform& X_GC = rig.c.getBodyTransform(rig.state);
+        const double expected = (p_1 - p_0).norm() + closedFormLength(p_1, p_2, X_GC * d.wrap_cylinder->centre_B,
+                                                                      X_GC.R() * d.wrap_cylinder->axis_B,
+                                                                      d.wrap_cylinder->radius);
+        EXPECT_NEAR(rig.bundle->calcLength(rig.state), expected, 1e-12) << q;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 4);
 }
 
 }  // namespace
