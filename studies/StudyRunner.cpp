@@ -5,6 +5,7 @@
 #include "knee/Activity.h"
 #include "knee/KneeModel.h"
 #include "knee/QuasiStaticSweep.h"
+#include "studies/MpflGraft.h"
 #include "studies/TextCsv.h"
 
 #include <tbb/blocked_range.h>
@@ -44,7 +45,9 @@ CaseOutcome runCase(const Study& study, const StudyCase& c, const StudyRunOption
     const auto t0 = Clock::now();
     try {
         if (options.before_case) options.before_case(c);
-        KneeModel knee(c.model);
+        // A model with an mpfl_graft section runs with the MPFL replaced by the graft, as `trochlea run` does
+        // (so a study can vary mpfl_graft.* keys).
+        KneeModel knee(c.model.mpfl_graft ? withModelGraft(c.model) : c.model);
         auto activity = makeActivity(study.activity, knee.description());
         if (time_limit_s > 0)
             activity->setDeadline(t0 + std::chrono::duration_cast<Clock::duration>(

@@ -104,6 +104,39 @@ TEST(StudyRunner, IdenticalFilesAtOneAndTwoThreads) {
         EXPECT_NE(factor.find(c), std::string::npos) << c;
 }
 
+// A base model with an mpfl_graft section: every case runs with the graft in place of the MPFL (as `trochlea run`
+// does), so a study can vary the graft. More pretension at the same fixation angle gives a tenser graft there.
+TEST(StudyRunner, CasesRunWithTheModelsMpflGraft) {
+    std::ifstream in(test::dataDir() + "/models/default.yaml");
+    std::ostringstream text;
+    text << in.rdbuf()
+         << "mpfl_graft:\n  femoral_point_mm: [-3, 8, -39]\n  attachment: central\n  stiffness_N_per_mm: 20\n"
+            "  fixation_flexion_deg: 30\n  pretension_N: 12\n";
+    const std::string dir = test::scratchDir("runner_graft");
+    {
+        std::ofstream out(dir + "/graft.yaml");
+        out << text.str();
+    }
+    const Study s = parseStudy("name: graft\nbase_model: graft.yaml\n"
+                               "activity: {type: sweep, flexion_deg: {from: 0, to: 30, step: 10}}\n"
+                               "variations:\n  - ofat: {path: mpfl_graft.pretension_N, delta: 10}\n",
+                               "graft_study.yaml", dir);
+    ASSERT_EQ(s.cases.size(), 3u);
+    const std::string out_dir = dir + "/out";
+    const StudyRunReport r = run(s, out_dir, 2);
+    ASSERT_EQ(r.completed, 3);
+    std::vector<double> at30;
+    for (const char* name : {"pretension_N-10", "nominal", "pretension_N+10"}) {
+        const CsvTable t = readCsvTable(caseCsvPath(out_dir, name));
+        for (const std::string& c : t.columns()) EXPECT_TRUE(c.rfind("MPFL_", 0) == std::string::npos || c.rfind("MPFL_graft", 0) == 0) << c;
+        ASSERT_EQ(t.rows().size(), 4u);
+        at30.push_back(t.column("MPFL_graft_force_N").back());
+    }
+    EXPECT_GT(at30[0], 0);
+    EXPECT_LT(at30[0], at30[1]);
+    EXPECT_LT(at30[1], at30[2]);
+}
+
 TEST(StudyRunner, FailedCaseIsReportedAndTheOthersFinish) {
     const Study s = smallStudy();
     const std::string dir = test::scratchDir("runner_fail");
