@@ -1,6 +1,5 @@
 // Fuzz-style robustness of the model-file reader: truncated and mutated default files either parse or give an
 // InputError, never another exception or a crash.
-#include <algorithm>
 #include <random>
 
 #include "ModelFileTestUtil.h"
@@ -63,7 +62,7 @@ TEST(ModelFileFuzz, CommaAtTheFirstKeyIsALocatedError) {
     const std::size_t at = t.find("\nname:");
     ASSERT_NE(at, std::string::npos);
     t[at + 1] = ',';
-    const int line = 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<long>(at) + 1, '\n'));
+    const int line = test::lineOf(t, "\n,ame:") + 1;
     try {
         parseModel(t, "fuzz.yaml", test::defaultModelDir());
         ADD_FAILURE() << "parsed";

@@ -10,14 +10,8 @@ namespace {
 using test::defaultModelText;
 using test::editedDefault;
 using test::parseAsDefault;
+using test::lineOf;
 using test::parseError;
-
-// 1-based line of the first occurrence of `what` in `text`.
-int lineOf(const std::string& text, const std::string& what) {
-    const auto pos = text.find(what);
-    EXPECT_NE(pos, std::string::npos) << what;
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-}
 
 std::string at(const std::string& text, const std::string& what, const std::string& message) {
     return "default.yaml:" + std::to_string(lineOf(text, what)) + ": " + message;

@@ -13,6 +13,7 @@ namespace trochlea {
 namespace {
 
 using test::defaultModelText;
+using test::lineOf;
 using test::parseError;
 
 const std::string kPfContact = "pf_contact:\n  hunt_crossley_damping_s_per_m: 0.5\n  use_mesh_curvature: true\n";
@@ -23,13 +24,6 @@ std::string withPf(const std::string& block) {
     EXPECT_NE(pos, std::string::npos) << "test bug: the pf_contact section of default.yaml changed";
     if (pos != std::string::npos) t.replace(pos, kPfContact.size(), block);
     return t;
-}
-
-// 1-based line of the first occurrence of `what` in `text`.
-int lineOf(const std::string& text, const std::string& what) {
-    const auto pos = text.find(what);
-    EXPECT_NE(pos, std::string::npos) << what;
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
 }
 
 std::string at(const std::string& text, const std::string& what, const std::string& key) {

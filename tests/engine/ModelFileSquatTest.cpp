@@ -11,17 +11,12 @@ namespace {
 using test::defaultModelText;
 using test::editedDefault;
 using test::parseAsDefault;
+using test::lineOf;
 using test::parseError;
 
 const std::string kRange = "  flexion_deg: {from: 0, to: 120, step: 1}\n";
 
 std::string withSquat(const std::string& squat) { return editedDefault(kRange, kRange + "  squat: " + squat + "\n"); }
-
-int lineOf(const std::string& text, const std::string& what) {
-    const auto pos = text.find(what);
-    EXPECT_NE(pos, std::string::npos) << what;
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-}
 
 TEST(ModelFileSquat, RigKeysInSi) {
     const ModelDescription m = parseAsDefault(withSquat(

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -29,6 +30,14 @@ inline std::string editedDefault(const std::string& from, const std::string& to)
     EXPECT_NE(pos, std::string::npos) << "test bug: '" << from << "' is not in default.yaml";
     if (pos != std::string::npos) text.replace(pos, from.size(), to);
     return text;
+}
+
+// 1-based line of the first occurrence of `what` in `text`; fails the test if `what` is absent.
+inline int lineOf(const std::string& text, const std::string& what) {
+    const auto pos = text.find(what);
+    EXPECT_NE(pos, std::string::npos) << "test bug: '" << what << "' is not in the text";
+    if (pos == std::string::npos) return 0;
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
 }
 
 inline ModelDescription parseAsDefault(const std::string& text) {
