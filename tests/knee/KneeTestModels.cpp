@@ -2,6 +2,11 @@
 
 #include "TestPaths.h"
 #include "engine/ModelFile.h"
+#include "engine/Units.h"
+#include "knee/KneeModel.h"
+#include "knee/QuasiStaticSweep.h"
+
+#include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
@@ -63,6 +68,28 @@ ModelDescription symmetricModel() { return parseModel(symmetricText(false), "sym
 
 ModelDescription symmetricFreeTibiaModel() {
     return parseModel(symmetricText(true), "symmetric-free-tibia-test-model", dataDir() + "/models");
+}
+
+ActivityResult runSweep(ModelDescription d, double from_deg, double to_deg, double step_deg) {
+    d.sweep.flexion_from = units::deg(from_deg);
+    d.sweep.flexion_to = units::deg(to_deg);
+    d.sweep.flexion_step = units::deg(step_deg);
+    KneeModel knee(d);
+    QuasiStaticSweep sweep(d.sweep);
+    return sweep.run(knee);
+}
+
+void expectSymmetricTracking(const ActivityResult& sweep, double angle_deg, double shift_mm, double boi) {
+    const auto tilt = sweep.table.column("patella_tilt_deg");
+    const auto spin = sweep.table.column("patella_spin_deg");
+    const auto shift = sweep.table.column("patella_shift_mm");
+    const auto index = sweep.table.column("boi");
+    for (std::size_t i = 0; i < tilt.size(); ++i) {
+        EXPECT_NEAR(tilt[i], 0.0, angle_deg) << "row " << i;
+        EXPECT_NEAR(spin[i], 0.0, angle_deg) << "row " << i;
+        EXPECT_NEAR(shift[i], 0.0, shift_mm) << "row " << i;
+        EXPECT_NEAR(index[i], 0.5, boi) << "row " << i;
+    }
 }
 
 }  // namespace trochlea::test

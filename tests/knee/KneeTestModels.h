@@ -2,6 +2,7 @@
 #pragma once
 
 #include "engine/ModelDescription.h"
+#include "knee/Activity.h"
 
 #include <string>
 
@@ -15,5 +16,11 @@ ModelDescription symmetricModel();
 // The symmetric knee with mirror-symmetric tibiofemoral ligaments (collaterals, PCL and capsule) and the built-in
 // tibiofemoral contact, for the free tibia.
 ModelDescription symmetricFreeTibiaModel();
+
+// The model's quasi-static sweep from from_deg to to_deg in step_deg steps, on a knee built from `d`.
+ActivityResult runSweep(ModelDescription d, double from_deg, double to_deg, double step_deg);
+// Every row of a sweep of a symmetric knee: |tilt|, |spin| <= angle_deg, |shift| <= shift_mm, |BOI - 0.5| <= boi
+// (gtest failures name the row).
+void expectSymmetricTracking(const ActivityResult& sweep, double angle_deg, double shift_mm, double boi);
 
 }  // namespace trochlea::test

@@ -20,14 +20,7 @@ using namespace trochlea;
 
 namespace {
 
-ActivityResult sweep0To90(ModelDescription d) {
-    d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(90);
-    d.sweep.flexion_step = units::deg(5);
-    KneeModel knee(d);
-    QuasiStaticSweep sweep(d.sweep);
-    return sweep.run(knee);
-}
+ActivityResult sweep0To90(ModelDescription d) { return test::runSweep(std::move(d), 0, 90, 5); }
 
 ModelDescription meshModel(ModelDescription d) {
     d.pf_contact.model = PfContactModel::Model::Mesh;

@@ -30,13 +30,7 @@ TEST(KneeModel, StrainAtTheReferencePoseIsTheReferenceStrain) {
 }
 
 TEST(QuasiStaticSweep, BuiltInKneeConvergesAtEveryAngleFrom0To120) {
-    ModelDescription d = test::defaultModel();
-    d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(120);
-    d.sweep.flexion_step = units::deg(1);
-    KneeModel knee(d);
-    QuasiStaticSweep sweep(d.sweep);
-    const ActivityResult r = sweep.run(knee);
+    const ActivityResult r = test::runSweep(test::defaultModel(), 0, 120, 1);
     ASSERT_TRUE(r.ok) << r.failure;
     ASSERT_EQ(r.table.rows().size(), 121u);
     const auto conv = r.table.column("eq_converged");
@@ -96,27 +90,13 @@ TEST(PatellaEquilibrium, CartesianForceBalanceAtTheSolution) {
 // |tilt| 1e-4 deg, |spin| 3e-4 deg, |shift| 1.6 um, a 0.25 % medial-lateral force imbalance. The bounds are a few
 // times those.
 TEST(QuasiStaticSweep, SymmetricKneeTracksWithoutTiltSpinOrShift) {
-    ModelDescription d = test::symmetricModel();
-    d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(120);
-    d.sweep.flexion_step = units::deg(5);
-    KneeModel knee(d);
-    QuasiStaticSweep sweep(d.sweep);
-    const ActivityResult r = sweep.run(knee);
+    const ActivityResult r = test::runSweep(test::symmetricModel(), 0, 120, 5);
     ASSERT_TRUE(r.ok) << r.failure;
-    const auto tilt = r.table.column("patella_tilt_deg");
-    const auto spin = r.table.column("patella_spin_deg");
-    const auto shift = r.table.column("patella_shift_mm");
-    const auto boi = r.table.column("boi");
+    test::expectSymmetricTracking(r, 0.002, 0.005, 2e-4);
     const auto med = r.table.column("pf_contact_medial_N");
     const auto lat = r.table.column("pf_contact_lateral_N");
-    for (std::size_t i = 0; i < tilt.size(); ++i) {
-        EXPECT_NEAR(tilt[i], 0.0, 0.002) << "row " << i;
-        EXPECT_NEAR(spin[i], 0.0, 0.002) << "row " << i;
-        EXPECT_NEAR(shift[i], 0.0, 0.005) << "row " << i;
-        EXPECT_NEAR(boi[i], 0.5, 2e-4) << "row " << i;
+    for (std::size_t i = 0; i < med.size(); ++i)
         EXPECT_NEAR(med[i], lat[i], 0.006 * (med[i] + lat[i]) + 1e-6) << "row " << i;
-    }
 }
 
 }  // namespace

@@ -37,13 +37,8 @@ std::string withSeparator(std::string text) {
 TEST(SeparatorKnee, SweepTo90KeepsThePatellaInTheGroove) {
     ModelDescription d = parseModel(withSeparator(test::defaultModelText()), "separator.yaml", ".");
     ASSERT_EQ(d.pf_contact.model, PfContactModel::Model::Separator);
-    d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(90);
-    d.sweep.flexion_step = units::deg(1);
-    KneeModel knee(d);
-    ASSERT_NE(knee.separator(), nullptr);
-    QuasiStaticSweep sweep(d.sweep);
-    const ActivityResult r = sweep.run(knee);
+    ASSERT_NE(KneeModel(d).separator(), nullptr);
+    const ActivityResult r = test::runSweep(d, 0, 90, 1);
     ASSERT_TRUE(r.ok) << r.failure;
     ASSERT_EQ(r.table.rows().size(), 91u);
     const auto conv = r.table.column("eq_converged");
@@ -68,23 +63,9 @@ TEST(SeparatorKnee, SymmetricKneeTracksWithoutShiftOrTilt) {
     ModelDescription d = test::symmetricModel();
     const ModelDescription s = parseModel(withSeparator(test::defaultModelText()), "separator.yaml", ".");
     d.pf_contact = s.pf_contact;
-    d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(60);
-    d.sweep.flexion_step = units::deg(30);
-    KneeModel knee(d);
-    QuasiStaticSweep sweep(d.sweep);
-    const ActivityResult r = sweep.run(knee);
+    const ActivityResult r = test::runSweep(d, 0, 60, 30);
     ASSERT_TRUE(r.ok) << r.failure;
-    const auto shift = r.table.column("patella_shift_mm");
-    const auto tilt = r.table.column("patella_tilt_deg");
-    const auto spin = r.table.column("patella_spin_deg");
-    const auto boi = r.table.column("boi");
-    for (std::size_t i = 0; i < shift.size(); ++i) {
-        EXPECT_NEAR(shift[i], 0.0, 0.005) << "row " << i;
-        EXPECT_NEAR(tilt[i], 0.0, 0.002) << "row " << i;
-        EXPECT_NEAR(spin[i], 0.0, 0.002) << "row " << i;
-        EXPECT_NEAR(boi[i], 0.5, 2e-4) << "row " << i;
-    }
+    test::expectSymmetricTracking(r, 0.002, 0.005, 2e-4);
 }
 
 }  // namespace
