@@ -395,6 +395,10 @@ struct ModelDescription {
     // understood or changed on import, one line each.
     std::vector<MuscleDescription> muscles;
     MuscleLineOfAction muscle_line_of_action;  // the muscles section's line_of_action
+    // The muscles section's force_law: Kebbach et al. 2020's f_L f_V = 1 (F = a F_max, no passive force), or Thelen
+    // 2003's active and passive force-length and force-velocity curves (forces/MuscleCurves.h).
+    enum class MuscleForceLaw { Unity, Thelen2003 };
+    MuscleForceLaw muscle_force_law = MuscleForceLaw::Unity;
     std::vector<WrapSurfaceDescription> wrap_surfaces;
     std::vector<ContactPairDescription> contact_pairs;
     std::vector<std::string> import_summary;

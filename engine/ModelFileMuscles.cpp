@@ -100,6 +100,10 @@ void parseMuscleSection(const YamlValue& section, ModelDescription& model) {
     std::optional<FemoralWrapCylinder> shared_wrap;
     if (auto w = m.find("wrap")) shared_wrap = parseWrap(*w, model.quadriceps);
     if (auto l = m.find("line_of_action")) model.muscle_line_of_action = parseLineOfAction(*l);
+    if (m.find("force_law"))
+        model.muscle_force_law = m.choice("force_law", {"unity", "thelen2003"}) == "thelen2003"
+                                     ? ModelDescription::MuscleForceLaw::Thelen2003
+                                     : ModelDescription::MuscleForceLaw::Unity;
     model.muscles = parseMuscles(m.sequence("bundles"), model.quadriceps, shared_wrap);
     m.finish();
 }

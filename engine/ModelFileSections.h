@@ -43,7 +43,7 @@ std::vector<MuscleDescription> parseMuscles(const std::vector<YamlValue>& items)
 std::vector<MuscleDescription> parseMuscles(const std::vector<YamlValue>& items, const QuadricepsLoad& quadriceps,
                                             const std::optional<FemoralWrapCylinder>& shared_wrap);
 // The muscles section: a sequence of muscles, or a mapping {wrap, line_of_action, bundles}; needs model.quadriceps
-// parsed first. Fills model.muscles and model.muscle_line_of_action.
+// parsed first. Fills model.muscles, model.muscle_line_of_action and model.muscle_force_law.
 void parseMuscleSection(const YamlValue& section, ModelDescription& model);
 QuadricepsLoad parseQuadriceps(YamlMap quadriceps);
 

@@ -199,14 +199,24 @@ void contactPairs(std::ostream& out, const std::vector<ContactPairDescription>& 
     }
 }
 
-void muscles(std::ostream& out, const std::vector<MuscleDescription>& muscles) {
+void muscles(std::ostream& out, const ModelDescription& m) {
+    const std::vector<MuscleDescription>& muscles = m.muscles;
     if (muscles.empty()) return;
-    out << "Muscles crossing the knee (not used by the knee yet): " << muscles.size() << "\n";
+    const MuscleLineOfAction& line = m.muscle_line_of_action;
+    out << "Muscles (Hill-type, the squat's quadriceps): " << muscles.size() << "; force law "
+        << (m.muscle_force_law == ModelDescription::MuscleForceLaw::Thelen2003 ? "Thelen 2003 curves"
+                                                                               : "f_L f_V = 1 (F = a F_max)")
+        << "; line of action "
+        << (line.kind == MuscleLineOfAction::Kind::Qtax          ? "QTAx " + num(units::toDeg(line.qtax)) + " deg"
+            : line.kind == MuscleLineOfAction::Kind::TowardPoint ? "toward " + mmOf(line.point_F)
+                                                                 : std::string("anatomy"))
+        << "\n";
     for (const auto& mu : muscles)
         out << "  " << mu.name << " (" << mu.type << "): F_max " << num(mu.max_isometric_force)
             << " N, optimal fibre " << mmOf(mu.optimal_fiber_length) << ", tendon slack "
             << mmOf(mu.tendon_slack_length) << ", pennation " << degOf(mu.pennation_angle_at_optimal) << ", "
-            << mu.path.size() << " path points" << (mu.wrap_surfaces.empty() ? "" : ", wraps") << "\n";
+            << mu.path.size() << " path points"
+            << (mu.wrap_cylinder ? ", wraps over a cylinder of radius " + mmOf(mu.wrap_cylinder->radius) : "") << "\n";
 }
 
 void wrapSurfaces(std::ostream& out, const std::vector<WrapSurfaceDescription>& wraps) {
@@ -278,7 +288,7 @@ std::string summarizeModel(const ModelDescription& m) {
             << ", fixed at " << num(units::toDeg(g.fixation_flexion)) << " deg with " << num(g.pretension_N)
             << " N\n";
     }
-    muscles(out, m.muscles);
+    muscles(out, m);
     wrapSurfaces(out, m.wrap_surfaces);
     contactPairs(out, m.contact_pairs);
     if (m.tf_contact) {

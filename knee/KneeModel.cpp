@@ -159,7 +159,9 @@ KneeModel::KneeModel(ModelDescription description)
     for (const MuscleDescription& m : desc_.muscles) {
         HillMuscleOptions o;
         o.activation = HillMuscleOptions::Activation::Given;
-        o.curves = HillMuscleOptions::Curves::Unity;
+        o.curves = desc_.muscle_force_law == ModelDescription::MuscleForceLaw::Thelen2003
+                       ? HillMuscleOptions::Curves::Thelen2003
+                       : HillMuscleOptions::Curves::Unity;
         auto* impl = new HillMuscle(forces_, matter_, m, indexById, o);
         Force::Custom f(forces_, impl);
         f.setDisabledByDefault(true);
