@@ -3,6 +3,7 @@
 #include "contact/ElasticFoundationContactForce.h"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 namespace trochlea {
@@ -43,8 +44,17 @@ void ElasticFoundationContactForce::computeInto(const SimTK::State& state) const
         matter_.getMobilizedBody(casting_.body).getBodyTransform(state) * casting_.X_BM;
     const SimTK::Transform X_GF = matter_.getMobilizedBody(compartmentBody_).getBodyTransform(state) * X_BF_;
     const SimTK::Transform X_TG = ~X_GT;
-    evaluateElasticFoundation(*casting_.scene, *target_.scene, X_TG * X_GC, X_TG * X_GF, X_GT, options_,
-                              workspace_, result_G_);
+    const SimTK::Transform X_TC = X_TG * X_GC, X_TF = X_TG * X_GF;
+    auto same = [](const SimTK::Transform& a, const SimTK::Transform& b) {
+        return std::memcmp(&a, &b, sizeof(SimTK::Transform)) == 0;
+    };
+    if (haveLast_ && same(X_TC, lastX_TC_) && same(X_TF, lastX_TF_) && same(X_GT, lastX_GT_)) return;
+    haveLast_ = false;
+    evaluateElasticFoundation(*casting_.scene, *target_.scene, X_TC, X_TF, X_GT, options_, workspace_, result_G_);
+    lastX_TC_ = X_TC;
+    lastX_TF_ = X_TF;
+    lastX_GT_ = X_GT;
+    haveLast_ = true;
 }
 
 EfContactResult ElasticFoundationContactForce::evaluate(const SimTK::State& state) const {
