@@ -86,6 +86,7 @@ MeshScene::MeshScene(TriangleMesh mesh, const MeshSceneOptions& options) : mesh_
         const double scale = std::max({(T.b - T.a).normSqr(), (T.c - T.a).normSqr(), (T.c - T.b).normSqr()});
         T.n = (len > 1e-14 * scale && len > 0) ? cr / len : Vec3(0);
         T.maxEdgeSqr = scale;
+        T.area = 0.5 * len;
     }
     weldAndConnect();
     fitCurvatures(options);

@@ -33,6 +33,7 @@ public:
         SimTK::Vec3 a, b, c;  // vertices, m
         SimTK::Vec3 n;        // unit outward normal (counter-clockwise), zero if degenerate
         double maxEdgeSqr;    // square of the longest edge, m^2 (bounds how far the face dips below its vertices)
+        double area;          // m^2, 0.5 * |(b - a) x (c - a)|
     };
 
     // Throws InputError if the mesh is empty or has a vertex index out of range; EmbreeError if Embree fails.

@@ -101,6 +101,9 @@ void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double rad
         RTCPointQueryContext qctx;
         rtcInitPointQueryContext(&qctx);
         rtcPointQuery(scene.embreeScene(), &query, &qctx, collectCandidate, &cctx);
+        // Candidates in triangle order, so the hits come out in triangle order without a sort per query: the
+        // grouping and every tie-break are then independent of Embree's traversal.
+        std::sort(ws.candidates.begin(), ws.candidates.end());
         ws.candidate_scene = &scene;
         ws.candidate_centre = centre_M;
         ws.candidate_radius = padded;
@@ -123,11 +126,6 @@ void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double rad
         std::fill(ws.vertexStamp.begin(), ws.vertexStamp.end(), 0u);
         ws.stamp = 1;
     }
-    // Hits in triangle order, so that the grouping and every tie-break are independent of Embree's traversal.
-    std::sort(ws.hits.begin(), ws.hits.end(),
-              [](const SphereQueryWorkspace::Hit& x, const SphereQueryWorkspace::Hit& y) {
-                  return x.triangle < y.triangle;
-              });
     ws.parent.resize(nh);
     for (int i = 0; i < nh; ++i) ws.parent[i] = i;
     for (int i = 0; i < nh; ++i) {
@@ -205,8 +203,7 @@ void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double rad
             const double facing =
                 d > 1e-12 * radius ? std::max(0.0, SimTK::dot(centre_M - h.point_M, T.n) / d) : 1.0;
             const double overlap = (radius - d) * fade;
-            const double area = 0.5 * SimTK::cross(T.b - T.a, T.c - T.a).norm();
-            const double w = area * overlap * overlap * facing;
+            const double w = T.area * overlap * overlap * facing;
             const int slot = ws.regionOfHit[i];
             if (overlap > ws.deepestOverlap[slot]) {
                 ws.deepestOverlap[slot] = overlap;
