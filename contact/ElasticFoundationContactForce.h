@@ -64,6 +64,10 @@ private:
     // cast's candidate lists between calls (cheap at nearby poses); the results never depend on what it held.
     mutable MeshOverlapWorkspace workspace_;
     mutable EfContactResult result_G_;
+    // The poses result_G_ was computed for (X_TC, X_TF, X_GT): a call at bit-identical poses (as when only the
+    // velocities of a state change) keeps result_G_ instead of recomputing it.
+    mutable bool haveLast_ = false;
+    mutable SimTK::Transform lastX_TC_, lastX_TF_, lastX_GT_;
 };
 
 }  // namespace trochlea

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace trochlea {
 
@@ -71,13 +72,45 @@ int findRoot(std::vector<int>& parent, int i) {
     return i;
 }
 
+// The query proper (findSphereContacts without the repeat check); `regions` and ws.hits arrive empty.
+void computeRegions(const MeshScene& scene, const Vec3& centre_M, double radius, const Vec3& cap_axis_M,
+                    double cap_cos_half_angle, SphereQueryWorkspace& ws, std::vector<ContactRegion>& regions,
+                    RegionSummary summary);
+
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
 }  // namespace
 
 void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double radius, const Vec3& cap_axis_M,
                         double cap_cos_half_angle, SphereQueryWorkspace& ws, std::vector<ContactRegion>& regions,
                         RegionSummary summary) {
+    if (ws.last_valid && ws.last_scene == &scene && sameBits(ws.last_centre, centre_M) &&
+        sameBits(ws.last_radius, radius) && sameBits(ws.last_cap_axis, cap_axis_M) &&
+        sameBits(ws.last_cap_cos, cap_cos_half_angle) && ws.last_summary == summary) {
+        regions = ws.last_regions;
+        ++ws.repeated_queries;
+        return;
+    }
+    ws.last_valid = false;
     regions.clear();
     ws.hits.clear();
+    computeRegions(scene, centre_M, radius, cap_axis_M, cap_cos_half_angle, ws, regions, summary);
+    ws.last_valid = true;
+    ws.last_scene = &scene;
+    ws.last_centre = centre_M;
+    ws.last_radius = radius;
+    ws.last_cap_axis = cap_axis_M;
+    ws.last_cap_cos = cap_cos_half_angle;
+    ws.last_summary = summary;
+    ws.last_regions = regions;
+}
+
+namespace {
+
+void computeRegions(const MeshScene& scene, const Vec3& centre_M, double radius, const Vec3& cap_axis_M,
+                    double cap_cos_half_angle, SphereQueryWorkspace& ws, std::vector<ContactRegion>& regions,
+                    RegionSummary summary) {
     if (!(radius > 0)) return;
     QueryContext ctx{&scene, centre_M, radius * radius, cap_axis_M, cap_cos_half_angle, &ws};
 
@@ -233,5 +266,7 @@ void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double rad
         return x.deepest_triangle < y.deepest_triangle;
     });
 }
+
+}  // namespace
 
 }  // namespace trochlea

@@ -62,14 +62,23 @@ struct SphereQueryWorkspace {
     double candidate_radius = -1;                 // < 0: no cache
     const MeshScene* candidate_scene = nullptr;
     double candidate_margin = 0.2e-3;             // m added to the radius when the cache is refilled
-    long bvh_queries = 0, cached_queries = 0;     // counters, for benchmarks
+    // The last query's inputs and regions: a query whose inputs are bit-identical to them (as when only the
+    // velocities of a state change) returns a copy of those regions without recomputing them.
+    bool last_valid = false;
+    const MeshScene* last_scene = nullptr;
+    SimTK::Vec3 last_centre{0}, last_cap_axis{0};
+    double last_radius = 0, last_cap_cos = 0;
+    RegionSummary last_summary = RegionSummary::DeepestPoint;
+    std::vector<ContactRegion> last_regions;
+    long bvh_queries = 0, cached_queries = 0, repeated_queries = 0;  // counters, for benchmarks
 };
 
 // Finds the contact regions of the sphere (centre_M, radius) with the mesh. A closest point p is accepted only if
 // dot(unit(p - c), cap_axis_M) >= cap_cos_half_angle (cap_axis_M unit, from the centre toward the dome's apex);
 // pass -1 to accept all directions. Triangles are connected when they share a (welded) vertex; regions come out
 // sorted by deepest triangle index. `regions` is cleared first. The result does not depend on the workspace's
-// history (its candidate cache only saves BVH traversals).
+// history (its candidate cache only saves BVH traversals; a repeat of the last query's inputs, bit for bit,
+// returns a copy of its regions).
 void findSphereContacts(const MeshScene& scene, const SimTK::Vec3& centre_M, double radius,
                         const SimTK::Vec3& cap_axis_M, double cap_cos_half_angle, SphereQueryWorkspace& workspace,
                         std::vector<ContactRegion>& regions, RegionSummary summary = RegionSummary::DeepestPoint);

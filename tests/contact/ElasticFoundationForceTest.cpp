@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -98,6 +99,57 @@ TEST(ElasticFoundationForce, EqualOppositeAndEqualToPureEvaluation) {
     EXPECT_NEAR(rig.contact->calcPotentialEnergy(s), pure.energy, 1e-12 * pure.energy);
     // The force pushes the sphere out along the plate normal (ground: X_GT's z axis).
     EXPECT_GT(SimTK::dot(onBody[1], X_GT.R() * Vec3(0, 0, 1)), 0.99 * F);
+}
+
+// A force evaluated along a sequence of states (a repeat of the last pose with other velocities, another pose,
+// the first pose again) gives, bit for bit, what a force that never saw the earlier states gives; with damping,
+// so that the velocity-only change must change the force.
+TEST(ElasticFoundationForce, RepeatedPosesGiveTheColdResult) {
+    const double R = 0.02, d = 1e-4;
+    auto sphere = std::make_shared<const MeshScene>(
+        test::spherePatch(R, SimTK::Pi / 2 - 0.15, SimTK::Pi / 2 + 0.15, 60, -0.15, 0.15, 60));
+    auto plate = std::make_shared<const MeshScene>(test::flatGrid(0.01, 10));
+    const Transform X_GT(Rotation(0.3, SimTK::XAxis), Vec3(0.01, 0.02, -0.03));
+    const Transform X_BC(Rotation(0.5, SimTK::ZAxis), Vec3(0.004, -0.002, 0.001));
+    ElasticFoundationOptions o;
+    o.hunt_crossley_damping = 0.5;
+    const Transform X_TC(Rotation(SimTK::Pi / 2, SimTK::YAxis), Vec3(0.001, -0.0015, R - d));
+    const Transform X_TC2(Rotation(SimTK::Pi / 2 + 0.002, SimTK::YAxis), Vec3(0.0012, -0.0015, R - 0.7 * d));
+    struct Step {
+        Transform X_TC;
+        double vz;  // m/s, along the plate normal
+    };
+    const std::vector<Step> steps{{X_TC, 0.0}, {X_TC, -0.02}, {X_TC2, -0.02}, {X_TC, 0.01}, {X_TC, 0.01}};
+    auto bodyForces = [&](Rig& rig, const Step& st, EfContactResult& res) {
+        SimTK::State s = rig.system.getDefaultState();
+        rig.body.setQToFitTransform(s, X_GT * st.X_TC * ~X_BC);
+        rig.body.setUToFitLinearVelocity(s, X_GT.R() * Vec3(0, 0, st.vz));
+        rig.system.realize(s, SimTK::Stage::Velocity);
+        SimTK::Vector_<SpatialVec> bf(rig.matter.getNumBodies());
+        bf.setToZero();
+        SimTK::Vector_<Vec3> pf;
+        SimTK::Vector mf(rig.matter.getNumMobilities());
+        rig.contact->calcForce(s, bf, pf, mf);
+        res = rig.contact->evaluate(s);
+        return bf[rig.body.getMobilizedBodyIndex()];
+    };
+    auto same = [](const SpatialVec& a, const SpatialVec& b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    Rig warm(plate, X_GT, sphere, X_BC, o);
+    std::vector<SpatialVec> seen;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+        Rig cold(plate, X_GT, sphere, X_BC, o);
+        EfContactResult rw, rc;
+        const SpatialVec fw = bodyForces(warm, steps[k], rw), fc = bodyForces(cold, steps[k], rc);
+        EXPECT_TRUE(same(fw, fc)) << "step " << k;
+        ASSERT_EQ(rw.triangles.size(), rc.triangles.size()) << "step " << k;
+        ASSERT_GT(rw.triangles.size(), 50u);
+        EXPECT_EQ(std::memcmp(&rw.total.force, &rc.total.force, sizeof(Vec3)), 0) << "step " << k;
+        EXPECT_EQ(std::memcmp(&rw.energy, &rc.energy, sizeof(double)), 0) << "step " << k;
+        seen.push_back(fw);
+    }
+    EXPECT_FALSE(same(seen[0], seen[1]));  // damping: the velocity-only change changes the force
+    EXPECT_FALSE(same(seen[1], seen[2]));
+    EXPECT_TRUE(same(seen[3], seen[4]));
 }
 
 // Energy and force agree: -dE/dz along the plate normal matches the normal force (central difference, 0.5 um:

@@ -1,6 +1,7 @@
-// Tests of findSphereContacts' candidate cache: along a path of small steps and jumps, a warm workspace (default
-// margin, and a wide margin that serves most queries from the cache) gives the same bits as a fresh workspace per
-// query, in both region summaries, with and without a cap limit, on a V-groove (two regions) and a dome patch.
+// Tests of findSphereContacts' candidate cache and repeat check: along a path of small steps and jumps, a warm
+// workspace (default margin, and a wide margin that serves most queries from the cache), also when asked the same
+// query twice, gives the same bits as a fresh workspace per query, in both region summaries, with and without a
+// cap limit, on a V-groove (two regions) and a dome patch.
 #include "contact/SphereMeshQuery.h"
 
 #include "ContactTestMeshes.h"
@@ -64,6 +65,8 @@ void checkWarmEqualsCold(const MeshScene& scene, const std::vector<Vec3>& path, 
             findSphereContacts(scene, path[k], R, capAxis, capCos, warm, w, summary);
             findSphereContacts(scene, path[k], R, capAxis, capCos, wide, wd, summary);
             expectSameRegions(cold, w, k);
+            findSphereContacts(scene, path[k], R, capAxis, capCos, warm, w, summary);  // a repeat
+            expectSameRegions(cold, w, k);
             expectSameRegions(cold, wd, k);
             inContact += !cold.empty();
             multiRegion += cold.size() > 1;
@@ -71,6 +74,8 @@ void checkWarmEqualsCold(const MeshScene& scene, const std::vector<Vec3>& path, 
         // The path must exercise the cache and the contact, or the comparison proves nothing.
         EXPECT_GT(warm.cached_queries, static_cast<long>(path.size() / 2));
         EXPECT_GT(wide.cached_queries, static_cast<long>(path.size() * 9 / 10));
+        EXPECT_EQ(warm.repeated_queries, static_cast<long>(path.size()));
+        EXPECT_EQ(wide.repeated_queries, 0);
         EXPECT_GT(inContact, static_cast<int>(path.size() / 2));
         if (expectTwoRegions) {
             EXPECT_GT(multiRegion, 0);
