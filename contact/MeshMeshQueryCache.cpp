@@ -115,8 +115,60 @@ int anchorFor(const Transform& X_TC, MeshRayCache& cache) {
     an.dp = Vec3(0);
     an.dRnorm = 0;
     an.allMoved = 0;
+    an.successorCall = -1;
+    an.successor = -1;
     cache.callAnchor = slot;
     return slot;
+}
+
+// A free or new anchor slot at pose X_A (its motion terms computed when first needed).
+int newAnchorAt(const Transform& X_A, MeshRayCache& cache) {
+    int slot = -1;
+    for (int a = 0; a < static_cast<int>(cache.anchors.size()); ++a) {
+        if (cache.anchors[a].users == 0 && a != cache.callAnchor) {
+            slot = a;
+            break;
+        }
+    }
+    if (slot < 0) {
+        slot = static_cast<int>(cache.anchors.size());
+        cache.anchors.emplace_back();
+    }
+    MeshRayCache::Anchor& an = cache.anchors[slot];
+    an.X_TC = X_A;
+    an.users = 0;
+    an.stamp = -1;
+    an.successorCall = -1;
+    an.successor = -1;
+    return slot;
+}
+
+// The anchor for blocks leaving anchor `old` in this call: the pose X_TC moved on by the motion from old's pose
+// to X_TC, scaled so that the motion bound of block b (the first of them) from X_TC is half the margin; -1 if
+// there is no motion to follow (the caller then anchors at X_TC).
+int predictedAnchor(const Transform& X_TC, int old, int b, MeshRayCache& cache) {
+    if (cache.anchors[old].successorCall == cache.calls) return cache.anchors[old].successor;
+    const Transform X_old = cache.anchors[old].X_TC;
+    int result = -1;
+    const SimTK::Rotation step = X_TC.R() * ~X_old.R();
+    const SimTK::Vec4 aa = step.convertRotationToAngleAxis();
+    const Vec3 dp = X_TC.p() - X_old.p();
+    auto ahead = [&](double k) {
+        const SimTK::Rotation turn = aa[0] != 0 && std::isfinite(aa[0])
+                                         ? SimTK::Rotation(k * aa[0], SimTK::UnitVec3(aa[1], aa[2], aa[3]))
+                                         : SimTK::Rotation();
+        return Transform(turn * X_TC.R(), X_TC.p() + k * dp);
+    };
+    const double m1 = motionBound(ahead(1.0), X_TC, cache.centre_C[b], cache.radius[b]);
+    if (m1 > 0 && std::isfinite(m1)) {
+        const Transform X_A = ahead(0.5 * cache.margin / m1);
+        if (motionBound(X_A, X_TC, cache.centre_C[b], cache.radius[b]) < 0.75 * cache.margin) {
+            result = newAnchorAt(X_A, cache);
+        }
+    }
+    cache.anchors[old].successorCall = cache.calls;
+    cache.anchors[old].successor = result;
+    return result;
 }
 
 // Brings anchor a's motion terms up to date for the pose X_TC of the current call.
@@ -223,13 +275,29 @@ void prepareBlocks(const MeshCullData& cd, double lo, double hi, MeshRayCache& c
     cache.classified = false;
 }
 
-// Rebuilds block b's candidate lists at pose X_TC: per triangle every target triangle whose gap to the segment is
-// at most margin + kSlack, sorted by (gap, index).
+// Motion bound of block b's segment points since its anchor (m).
+double blockMotion(const Transform& X_TC, int b, MeshRayCache& cache) {
+    const MeshRayCache::Anchor& an = anchorMotion(X_TC, cache.blocks[b].anchor, cache);
+    return (an.dR * cache.centre_C[b] + an.dp).norm() + an.dRnorm * cache.radius[b];
+}
+
+// Rebuilds block b's candidate lists for the call at pose X_TC, at a predicted anchor pose (see
+// MeshMeshQueryCache.h) or at X_TC: per triangle every target triangle whose gap to the segment at the anchor
+// pose is at most margin + kSlack, sorted by (gap, index).
 void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayCache& cache) {
     MeshRayCache::Block& blk = cache.blocks[b];
-    if (blk.anchor >= 0) --cache.anchors[blk.anchor].users;
-    blk.anchor = anchorFor(X_TC, cache);
-    ++cache.anchors[blk.anchor].users;
+    const int old = blk.anchor;
+    int a = old >= 0 ? predictedAnchor(X_TC, old, b, cache) : -1;
+    if (a >= 0) {  // the block's own motion bound from the predicted pose to X_TC must leave room
+        blk.anchor = a;
+        if (!(blockMotion(X_TC, b, cache) < 0.75 * cache.margin)) a = -1;
+    }
+    if (a < 0) a = anchorFor(X_TC, cache);
+    else ++cache.predictedRebuilds;
+    blk.anchor = a;
+    ++cache.anchors[a].users;
+    if (old >= 0) --cache.anchors[old].users;
+    const Transform X_TC_anchor = cache.anchors[a].X_TC;  // the lists are built at the anchor's pose
     const int n = static_cast<int>(cd.order.size());
     const int begin = b * cache.blockSize, end = std::min(n, begin + cache.blockSize);
     blk.start.resize(end - begin + 1);
@@ -238,9 +306,9 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     const double reach = cache.margin + kSlack;
     // The block's segments' bounds in T: a block with no target leaf near them has no candidates at all.
     Vec3 hullLo, hullHi;
-    movedBox(X_TC, cache.hullLo_C[b], cache.hullHi_C[b], hullLo, hullHi);
+    movedBox(X_TC_anchor, cache.hullLo_C[b], cache.hullHi_C[b], hullLo, hullHi);
     const bool anyNear = bvh.anyLeafOverlaps(hullLo, hullHi, reach + kSlack);
-    const RigidMap map_TC(X_TC);
+    const RigidMap map_TC(X_TC_anchor);
     for (int i = begin; i < end; ++i) {
         blk.start[i - begin] = static_cast<int>(blk.entries.size());
         const int t = cd.order[i];
@@ -286,12 +354,6 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     }
     blk.near = true;
     ++cache.blockRebuilds;
-}
-
-// Motion bound of block b's segment points since its anchor (m).
-double blockMotion(const Transform& X_TC, int b, MeshRayCache& cache) {
-    const MeshRayCache::Anchor& an = anchorMotion(X_TC, cache.blocks[b].anchor, cache);
-    return (an.dR * cache.centre_C[b] + an.dp).norm() + an.dRnorm * cache.radius[b];
 }
 
 // Far/near classification of every block at X_TC: near blocks get lists (kept if they already had valid ones).
@@ -481,7 +543,7 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
             moved = blockMotion(X_TC, b, cache);
             if (!(moved < blk.validFor)) {
                 rebuildBlock(cd, X_TC, b, cache);
-                moved = 0;
+                moved = blockMotion(X_TC, b, cache);  // < 3/4 margin from a predicted anchor, else 0
             }
             if (static_cast<double>(blk.minGap) > moved + kSlack) continue;
         }

@@ -10,6 +10,10 @@
 // at the classification pose get no lists at all while the whole casting mesh has moved by less than far_margin.
 // The answer for each ray is the nearest accepted hit among all target triangles (ties: the lower index), so it
 // does not depend on which superset of candidates was tested: a warm cache and a cold one give identical bits.
+// Any pose can serve as an anchor, as long as the motion is bounded from it: in steady motion a block is rebuilt
+// at a pose extrapolated half a margin ahead along its motion since its last anchor (when the block's motion
+// bound from there to the current pose is below 3/4 of the margin), so its lists stay valid for about 1.5
+// margins of further motion instead of one.
 #pragma once
 
 #include "contact/MeshScene.h"
@@ -116,6 +120,10 @@ struct MeshRayCache {
         SimTK::Vec3 dp;           // p_now - p_anchor
         double dRnorm = 0;        // Frobenius norm of dR
         double allMoved = 0;      // motion bound of every casting segment point since the anchor
+        // Blocks leaving this anchor in call successorCall were rebuilt at anchor `successor` (-1: at the call's
+        // own pose), a pose extrapolated ahead along the motion from this anchor to that call's pose.
+        long long successorCall = -1;
+        int successor = -1;
     };
     struct Block {
         bool near = false;
@@ -148,7 +156,7 @@ struct MeshRayCache {
 
     // Counters (diagnostics, not results): block list rebuilds and far/near classifications since construction;
     // near blocks and exact ray-triangle tests of the last call.
-    long long blockRebuilds = 0, classifications = 0;
+    long long blockRebuilds = 0, classifications = 0, predictedRebuilds = 0;
     int lastNearBlocks = 0, lastExactTests = 0;
 
     // Forgets every list and classification (the next call is cold); the target BVH is kept.

@@ -175,9 +175,13 @@ TEST(ElasticFoundationCache, WarmEqualsColdBitForBitOverPosesWithJumps) {
     // The warm caches did reuse lists (fewer rebuilds than a cold start per pose) and did rebuild on the jumps.
     EXPECT_GT(warm.cache.blockRebuilds, 0);
     EXPECT_GT(warm.cache.classifications, 1);
-    std::printf("block rebuilds over %zu poses: margin 0.3 mm %lld, 2 um %lld, 1.5 mm %lld; classifications %lld\n",
+    // ... and some rebuilds anchored ahead of the pose (MeshMeshQueryCache.h), so those are checked too.
+    EXPECT_GT(warm.cache.predictedRebuilds + warmTiny.cache.predictedRebuilds, 0);
+    std::printf("block rebuilds over %zu poses: margin 0.3 mm %lld, 2 um %lld, 1.5 mm %lld; classifications %lld; "
+                "anchored ahead %lld, %lld, %lld\n",
                 poses.size(), warm.cache.blockRebuilds, warmTiny.cache.blockRebuilds,
-                warmLarge.cache.blockRebuilds, warm.cache.classifications);
+                warmLarge.cache.blockRebuilds, warm.cache.classifications, warm.cache.predictedRebuilds,
+                warmTiny.cache.predictedRebuilds, warmLarge.cache.predictedRebuilds);
 }
 
 // The cached exact cast against the Embree-ray reference (float ray traversal choosing the hit triangle, depth
