@@ -89,10 +89,12 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
         const SimTK::Integrator& i;
         CsvTable& table;
         ~Stats() {
-            char buf[200];
+            char buf[400];
             std::snprintf(buf, sizeof buf, "integrator work: %d steps (%d attempted), %d force evaluations, %d "
-                          "error-test failures", i.getNumStepsTaken(), i.getNumStepsAttempted(),
-                          i.getNumRealizations(), i.getNumErrorTestFailures());
+                          "error-test failures, %d convergence-test failures, %d iterations, %d projections",
+                          i.getNumStepsTaken(), i.getNumStepsAttempted(), i.getNumRealizations(),
+                          i.getNumErrorTestFailures(), i.getNumConvergenceTestFailures(), i.getNumIterations(),
+                          i.getNumProjections());
             table.addComment(buf);
         }
     } stats{integ, result.table};

@@ -39,7 +39,16 @@ KneeEquilibriumSolver::KneeEquilibriumSolver(KneeModel& knee, bool quadricepsUnk
 void KneeEquilibriumSolver::apply(const Eigen::VectorXd& x, double flexion_q) {
     knee_.setTibiaQ(SimTK::Vec6(flexion_q, x[0], x[1], x[2], x[3], x[4]));
     knee_.setPatellaQ(SimTK::Vec6(x[5], x[6], x[7], x[8], x[9], x[10]));
-    if (quadricepsUnknown_) knee_.setQuadricepsForce(std::max(0.0, x[11]));
+    if (quadricepsUnknown_) setUnknownForce(std::max(0.0, x[11]));
+}
+
+void KneeEquilibriumSolver::setUnknownForce(double force_N) {
+    if (!applyUnknown_) {
+        knee_.setQuadricepsForce(force_N);
+        return;
+    }
+    unknown_N_ = force_N;
+    applyUnknown_(force_N);
 }
 
 KneeEquilibriumReport KneeEquilibriumSolver::solve(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
@@ -56,7 +65,8 @@ KneeEquilibriumReport KneeEquilibriumSolver::solve(const SimTK::Vec6& tibia_gues
     first.eq.message += " (also after damped relaxation)";
     knee_.setTibiaQ(first.tibia_q);
     knee_.setPatellaQ(first.eq.q);
-    knee_.setQuadricepsForce(first.quadriceps_force_N);
+    if (quadricepsUnknown_) setUnknownForce(first.quadriceps_force_N);
+    else knee_.setQuadricepsForce(first.quadriceps_force_N);
     return first;
 }
 
@@ -111,7 +121,7 @@ KneeEquilibriumReport KneeEquilibriumSolver::newton(const SimTK::Vec6& tibia_gue
     apply(nr.x, flexion_q);
     rep.tibia_q = knee_.tibiaQ();
     rep.eq.q = knee_.patellaQ();
-    rep.quadriceps_force_N = knee_.quadricepsForce();
+    rep.quadriceps_force_N = quadricepsUnknown_ && applyUnknown_ ? unknown_N_ : knee_.quadricepsForce();
     Eigen::VectorXd r(n);
     residual(nr.x, r);
     apply(nr.x, flexion_q);  // leave the state at the solution (the residual call set the same values)

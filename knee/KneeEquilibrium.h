@@ -32,6 +32,10 @@ public:
                                 double quadriceps_guess_N);
     NewtonOptions& options() { return options_; }
     int unknowns() const { return quadricepsUnknown_ ? 12 : 11; }
+    // With quadricepsUnknown: the unknown force (N, >= 0) goes to `apply` instead of the single-line quadriceps'
+    // magnitude (e.g. muscles sharing it, as the squat's controller does); the report's quadriceps_force_N is then
+    // that unknown. Empty: the single line again.
+    void setUnknownForceApplier(std::function<void(double force_N)> apply) { applyUnknown_ = std::move(apply); }
 
 private:
     void apply(const Eigen::VectorXd& x, double flexion_q);
@@ -39,9 +43,12 @@ private:
                                  double quadriceps_guess_N);
     // Damped motion from the guess with flexion held; leaves the knee at rest where it settled.
     void relax(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess, double max_time_s);
+    void setUnknownForce(double force_N);
     KneeModel& knee_;
     bool quadricepsUnknown_;
     NewtonOptions options_;
+    std::function<void(double)> applyUnknown_;
+    double unknown_N_ = 0;  // the last unknown force applied (through applyUnknown_)
 };
 
 }  // namespace trochlea

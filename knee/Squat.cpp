@@ -2,6 +2,7 @@
 
 #include "engine/Error.h"
 #include "engine/Units.h"
+#include "engine/NaturalCubicSpline.h"
 #include "forces/MuscleSharing.h"
 #include "knee/KneeEquilibrium.h"
 
@@ -24,12 +25,11 @@ struct ControlRecord {
 
 // The tracking controller as the muscles' activation law: a continuous function of time, flexion and flexion rate
 // (and, through the bundles' capacities, of the pose), evaluated wherever the integrator evaluates the forces.
+// While a command is held (the static solves of the feedforward table) it shares that command instead.
 class SquatController : public MuscleActivationLaw {
 public:
-    SquatController(const KneeModel& knee, const SquatSettings& rig, ExtensionProfile profile,
-                    std::vector<double> grid, std::vector<double> staticForce)
-        : knee_(knee), kp_(rig.kp_N_per_rad), kd_(rig.kd_Ns_per_rad), profile_(profile), grid_(std::move(grid)),
-          static_(std::move(staticForce)) {
+    SquatController(const KneeModel& knee, const SquatSettings& rig, ExtensionProfile profile)
+        : knee_(knee), kp_(rig.kp_N_per_rad), kd_(rig.kd_Ns_per_rad), profile_(profile) {
         for (const HillMuscle* m : knee.muscles()) {
             weights_.push_back(m->maxIsometricForce() * m->optimalFibreLength());
             onPatella_.push_back(pullsOnPatella(knee, *m));
@@ -42,18 +42,16 @@ public:
         return !m.path().stations().empty() && m.path().stations().back().first == knee.patellaIndex();
     }
 
-    double staticForceAt(double flexion) const {  // grid_ ascending
-        if (flexion <= grid_.front()) return static_.front();
-        if (flexion >= grid_.back()) {  // beyond the table (a static solve failed): its last slope, not below 0
-            if (grid_.size() < 2) return static_.back();
-            const std::size_t k = grid_.size() - 1;
-            const double slope = (static_[k] - static_[k - 1]) / (grid_[k] - grid_[k - 1]);
-            return std::max(0.0, static_[k] + slope * (flexion - grid_[k]));
-        }
-        const auto it = std::upper_bound(grid_.begin(), grid_.end(), flexion);
-        const std::size_t i = static_cast<std::size_t>(it - grid_.begin());
-        const double w = (flexion - grid_[i - 1]) / (grid_[i] - grid_[i - 1]);
-        return (1 - w) * static_[i - 1] + w * static_[i];
+    // The static command (N) at each flexion (rad, ascending), interpolated by a natural cubic spline; ends the hold.
+    void setFeedforward(const std::vector<double>& flexion, const std::vector<double>& command_N) {
+        feedforward_ = NaturalCubicSpline(flexion, command_N);
+        held_ = -1;
+        memo_.valid = false;
+    }
+    // Shares command_N (>= 0) whatever the state, until setFeedforward.
+    void holdCommand(double command_N) {
+        held_ = command_N;
+        memo_.valid = false;
     }
 
     double calcActivation(const SimTK::State& s, const HillMuscle& muscle) const override {
@@ -64,8 +62,8 @@ public:
         return 0;
     }
 
-    // The control at a state (Velocity stage). A pure function of (t, q, u): memoized on exactly those values,
-    // since every muscle asks for its activation at each force evaluation.
+    // The control at a state (Velocity stage). A pure function of (t, q, u) and the held command: memoized on
+    // exactly those values, since every muscle asks for its activation at each force evaluation.
     const ControlRecord& evaluate(const SimTK::State& s) const {
         if (memo_.valid && memo_.t == s.getTime() && sameVector(memo_.q, s.getQ()) && sameVector(memo_.u, s.getU()))
             return memo_.record;
@@ -92,26 +90,32 @@ private:
         const double flexion = sign * tibia.getOneQ(s, 0), rate = sign * tibia.getOneU(s, 0);
         const double t = s.getTime();
         r.target_rad = profile_.flexion(t);
-        // The static force at the actual flexion (not the target's) cancels the load's growth with flexion, whose
+        // The static command at the actual flexion (not the target's) cancels the load's growth with flexion, whose
         // slope (about 2,500 N/rad at 30 deg and 25,000 N/rad at ten times the load) would otherwise subtract from Kp
         // and, once larger, make the loop diverge: the loop's stiffness is then Kp at any load.
-        r.command_N = std::max(0.0, staticForceAt(flexion) + kp_ * (flexion - r.target_rad) +
-                                        kd_ * (rate - profile_.rate(t)));
-        // Each bundle's active and passive tension at its current length and speed, projected on the quadriceps line.
-        const SimTK::Vec3 u_Q = knee_.quadriceps().calcDirection_G(s);
-        std::vector<double> capacity;
-        double passive = 0;
-        for (std::size_t i = 0; i < knee_.muscles().size(); ++i) {
+        r.command_N = held_ >= 0 ? held_
+                                 : std::max(0.0, std::max(0.0, feedforward_.valueAt(flexion)) + kp_ * (flexion - r.target_rad) +
+                                                     kd_ * (rate - profile_.rate(t)));
+        // Each bundle's pull on the patella (insertion last, along the wrapped path) and its active and passive
+        // tension at its current length and speed, projected on the bundles' resultant direction (sum F_max,i u_i).
+        const std::size_t n = knee_.muscles().size();
+        std::vector<SimTK::Vec3> u(n, SimTK::Vec3(0));
+        SimTK::Vec3 resultant(0);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!onPatella_[i]) continue;
             const HillMuscle* m = knee_.muscles()[i];
-            if (!onPatella_[i]) {
-                capacity.push_back(0);
-                continue;
-            }
-            // The pull on the patella (insertion last), along the wrapped path.
-            const SimTK::Vec3 u = m->path().calcEndDirection_G(knee_.matter(), s);
-            const double c = std::max(0.0, SimTK::dot(u, u_Q));
+            u[i] = m->path().calcEndDirection_G(knee_.matter(), s);
+            resultant += m->maxIsometricForce() * u[i];
+        }
+        const SimTK::Vec3 u_R = resultant.normalize();
+        std::vector<double> capacity(n, 0.0);
+        double passive = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!onPatella_[i]) continue;
+            const HillMuscle* m = knee_.muscles()[i];
+            const double c = std::max(0.0, SimTK::dot(u[i], u_R));
             const double t0 = m->calcTensionAt(s, 0);
-            capacity.push_back((m->calcTensionAt(s, 1) - t0) * c);
+            capacity[i] = (m->calcTensionAt(s, 1) - t0) * c;
             passive += t0 * c;
         }
         const double needed = r.command_N - passive;
@@ -128,7 +132,9 @@ private:
     const KneeModel& knee_;
     double kp_, kd_;
     ExtensionProfile profile_;
-    std::vector<double> grid_, static_, weights_;
+    NaturalCubicSpline feedforward_;
+    double held_ = 0;  // >= 0: the held command (N); < 0: the feedforward and feedback
+    std::vector<double> weights_;
     std::vector<bool> onPatella_;
     struct Memo {
         bool valid = false;
@@ -235,57 +241,91 @@ ActivityResult Squat::run(KneeModel& knee) {
         knee.enableMuscles(false);
         knee.setGravity(d.gravity_F);
     };
-    // The static single-line quadriceps force on a 1 deg grid, by continuation from the start.
-    const KneeEquilibriumReport start = solveKneeEquilibriumAt(knee, profile_.from, true);
+    // The start: the single line's static equilibrium at `from`, then the same with the muscles pulling (the
+    // controller sharing the unknown command among the bundles, flexion held, 12 unknowns), so that the run starts
+    // at rest in equilibrium and does not set the lightly damped patellar modes ringing (kHz, which the integrator
+    // would have to follow). The muscles' resultant does not lie on the single line (nor, with a QTAx or a point
+    // set for the bundles, near it).
+    const KneeEquilibriumReport single = solveKneeEquilibriumAt(knee, profile_.from, true);
+    if (!single.eq.converged) {
+        result.table.addRow(recorder.sample(knee, single.eq));
+        result.ok = false;
+        result.failure = "the starting equilibrium (quadriceps force unknown) at " +
+                         std::to_string(units::toDeg(profile_.from)) + " deg did not converge: " + single.eq.message;
+        restore();
+        return result;
+    }
+    knee.setQuadricepsForce(0);
+    knee.enableMuscles(true);
+    controller = std::make_shared<SquatController>(knee, squat_, profile_);
+    knee.setMuscleActivationLaw(controller);
+    knee.state().setTime(0);
+    KneeEquilibriumSolver solver(knee, true);
+    solver.setUnknownForceApplier([&knee, &controller](double f) {
+        controller->holdCommand(f);
+        knee.state().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+    });
+    const KneeEquilibriumReport start = solver.solve(single.tibia_q, single.eq.q, single.quadriceps_force_N);
+    std::snprintf(buf, sizeof buf, "start with the muscles: static equilibrium (12 unknowns: 11 coordinates and the "
+                  "command) %s (residual %.2e N, %.2e N m, %d iterations)", start.eq.converged ? "converged" :
+                  "NOT converged", start.eq.residual_force_N, start.eq.residual_moment_Nm, start.eq.iterations);
+    result.table.addComment(buf);
     if (!start.eq.converged) {
         result.table.addRow(recorder.sample(knee, start.eq));
         result.ok = false;
-        result.failure = "the starting equilibrium (quadriceps force unknown) at " +
-                         std::to_string(units::toDeg(profile_.from)) + " deg did not converge: " + start.eq.message;
+        result.failure = "the starting equilibrium with the muscles at " + std::to_string(units::toDeg(profile_.from)) +
+                         " deg did not converge: " + start.eq.message;
+        knee.setMuscleActivationLaw(nullptr);
         restore();
         return result;
     }
     const SimTK::State startState = knee.state();
-    const StaticQuadricepsTable table = solveStaticQuadricepsTable(
-        knee, start, profile_.from, profile_.to, units::deg(kTableStepDeg), [this] { return deadlinePassed(); });
-    if (!table.stopped.empty()) result.table.addComment("controller: " + table.stopped);
-    std::vector<double> grid, force;
-    std::string every10 = "static single-line quadriceps force (deg: N):";
-    for (std::size_t i = 0; i < table.flexion.size(); ++i) {
-        const double a = table.flexion[i], f = table.force[i];
-        grid.push_back(a);
-        force.push_back(std::max(0.0, f));
-        const double deg = units::toDeg(a);
+    // The feedforward: the static command on a kTableStepDeg grid by continuation from the start, with the same
+    // muscles and sharing as the run (so the command that holds a flexion at rest is the one the controller gives
+    // there), a natural cubic spline between.
+    std::vector<double> grid{profile_.from}, command{std::max(0.0, start.quadriceps_force_N)};
+    {
+        const double lo = std::min(profile_.from, profile_.to), hi = std::max(profile_.from, profile_.to);
+        const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / units::deg(kTableStepDeg) - 1e-9)));
+        KneeEquilibriumReport prev = start;
+        for (int i = 1; i <= n; ++i) {
+            if (deadlinePassed()) {
+                result.table.addComment("controller: the static table stopped at the time limit");
+                break;
+            }
+            const double a = profile_.from + (profile_.to - profile_.from) * i / n;
+            SimTK::Vec6 tq = prev.tibia_q;
+            tq[0] = a * knee.tibiaFlexionSign();
+            const KneeEquilibriumReport rep = solver.solve(tq, prev.eq.q, prev.quadriceps_force_N);
+            if (!rep.eq.converged) {
+                std::snprintf(buf, sizeof buf, "controller: the static command at %.1f deg did not converge (%s); the "
+                              "table stops at %.1f deg (beyond: its end slope)", units::toDeg(a),
+                              rep.eq.message.c_str(), units::toDeg(grid.back()));
+                result.table.addComment(buf);
+                break;
+            }
+            grid.push_back(a);
+            command.push_back(std::max(0.0, rep.quadriceps_force_N));
+            prev = rep;
+        }
+    }
+    if (grid.size() > 1 && grid[1] < grid[0]) {
+        std::reverse(grid.begin(), grid.end());
+        std::reverse(command.begin(), command.end());
+    }
+    std::string every10 = "static command of the muscles, along their resultant (deg: N):";
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        const double deg = units::toDeg(grid[i]);
         if (std::abs(deg - 10 * std::round(deg / 10)) < 1e-6) {
-            std::snprintf(buf, sizeof buf, " %.0f: %.1f", deg, f);
+            std::snprintf(buf, sizeof buf, " %.0f: %.1f", deg, command[i]);
             every10 += buf;
         }
     }
     result.table.addComment(every10);
-    // Hand the load from the single line to the muscles (the controller sets their activations at t = 0).
+    controller->setFeedforward(grid, command);
     knee.setState(startState);
-    knee.setQuadricepsForce(0);
-    knee.enableMuscles(true);
-    controller = std::make_shared<SquatController>(knee, squat_, profile_, grid, force);
-    knee.setMuscleActivationLaw(controller);
-    // The muscles' resultant does not lie exactly on the single line: re-solve the 11 free coordinates with the
-    // muscles pulling (flexion held), so that the run starts at rest in equilibrium and does not set the lightly
-    // damped patellar modes ringing (kHz, which the integrator would have to follow).
     knee.state().setTime(0);
-    {
-        KneeEquilibriumSolver handOver(knee, false);
-        const KneeEquilibriumReport r = handOver.solve(knee.tibiaQ(), knee.patellaQ(), 0);
-        std::snprintf(buf, sizeof buf, "start with the muscles: equilibrium of the 11 free coordinates %s (residual "
-                      "%.2e N, %.2e N m, %d iterations)", r.eq.converged ? "converged" : "NOT converged",
-                      r.eq.residual_force_N, r.eq.residual_moment_Nm, r.eq.iterations);
-        result.table.addComment(buf);
-        if (!r.eq.converged) {  // start from the single line's equilibrium instead (the muscles then settle)
-            knee.setState(startState);
-            knee.setQuadricepsForce(0);
-            knee.enableMuscles(true);
-        }
-        knee.state().setTime(0);
-    }
+    knee.state().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the realized forces were the held command's
     DynamicRunSettings settings = settings_;
     settings.time_limit_passed = [this] { return deadlinePassed(); };
     integrateAndRecord(knee, recorder, settings, start.eq, result);

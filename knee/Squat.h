@@ -4,14 +4,17 @@
 // dominates; the segments' weights are left out), and the quadriceps as the model's Hill-type muscle bundles.
 // Flexion follows 0 -> 90 -> 0 deg (ExtensionProfile) from the static equilibrium at the start.
 // Controller (computed-muscle-control style, a continuous function of time, flexion and its rate that gives the
-// muscles' activations wherever the integrator evaluates forces): the quadriceps force needed,
+// muscles' activations wherever the integrator evaluates forces): the quadriceps command (N),
 //   F = F_static(flexion) + Kp (flexion - target) + Kd (flexion rate - target rate),
-// with F_static the single-line quadriceps force of the static equilibrium on a 1 deg grid, is shared among the
-// bundles by Kebbach's min sum V_i a_i^2 (V_i = F_max,i l_opt,i: volume at a common specific tension) subject to
-// sum D_i a_i = F - sum P_i, where D_i = (T_i(a=1) - T_i(a=0)) cos(theta_i) is bundle i's active tension at the
-// current length and speed projected on the single-line quadriceps direction (theta_i: angle between the two pulls
-// on the patella) and P_i the same for its passive tension. Infeasible sharing (all bundles at a = 1) is recorded
-// in the columns sharing_feasible and sharing_shortfall_N, and counted in the header. Angles rad, SI.
+// is shared among the bundles by Kebbach's min sum V_i a_i^2 (V_i = F_max,i l_opt,i: volume at a common specific
+// tension) subject to sum D_i a_i = F - sum P_i, where D_i = (T_i(a=1) - T_i(a=0)) cos(theta_i) is bundle i's active
+// tension at the current length and speed projected on the bundles' resultant direction (sum F_max,i u_i, u_i the
+// unit pull on the patella; theta_i the angle between u_i and it) and P_i the same for its passive tension.
+// F_static, the feedforward: the command that holds each flexion in static equilibrium with these muscles and this
+// sharing (12 unknowns: 11 coordinates and F), solved by continuation on a kTableStepDeg grid and interpolated by a
+// natural cubic spline, so it matches the bundles' line of action whatever it is (anatomy, QTAx or a point).
+// Infeasible sharing (all bundles at a = 1) is recorded in the columns sharing_feasible and sharing_shortfall_N, and
+// counted in the header. Angles rad, SI.
 #pragma once
 
 #include "knee/Activity.h"
@@ -47,7 +50,7 @@ public:
     std::vector<double> axisValues() const override { return sampleTimes(settings_); }
     const SquatSettings& settings() const { return squat_; }
 
-    static constexpr double kTableStepDeg = 1;
+    static constexpr double kTableStepDeg = 5;
     // bdf2 (DynamicRun.h): on the built-in knee's full squat 3,395 steps / 10,083 force evaluations and 6.5 s user on one
     // core, against 108,046 / 254,724 and 35.8 s with SemiExplicitEuler2; over 0 -> 30 -> 0 the PF forces of the two
     // agree within 2.3 N of an 859 N peak.
