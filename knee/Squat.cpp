@@ -287,16 +287,21 @@ ActivityResult Squat::run(KneeModel& knee) {
     {
         const double lo = std::min(profile_.from, profile_.to), hi = std::max(profile_.from, profile_.to);
         const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / units::deg(kTableStepDeg) - 1e-9)));
-        KneeEquilibriumReport prev = start;
+        KneeEquilibriumReport prev = start, before = start;
         for (int i = 1; i <= n; ++i) {
             if (deadlinePassed()) {
                 result.table.addComment("controller: the static table stopped at the time limit");
                 break;
             }
             const double a = profile_.from + (profile_.to - profile_.from) * i / n;
-            SimTK::Vec6 tq = prev.tibia_q;
+            // Guess: the last two solutions extrapolated linearly (equal steps), the last one at the first step.
+            const double w = i >= 2 ? 1.0 : 0.0;
+            SimTK::Vec6 tq = prev.tibia_q + w * (prev.tibia_q - before.tibia_q);
+            const SimTK::Vec6 pq = prev.eq.q + w * (prev.eq.q - before.eq.q);
+            const double fq = std::max(0.0, prev.quadriceps_force_N + w * (prev.quadriceps_force_N -
+                                                                           before.quadriceps_force_N));
             tq[0] = a * knee.tibiaFlexionSign();
-            const KneeEquilibriumReport rep = solver.solve(tq, prev.eq.q, prev.quadriceps_force_N);
+            const KneeEquilibriumReport rep = solver.solve(tq, pq, fq);
             if (!rep.eq.converged) {
                 std::snprintf(buf, sizeof buf, "controller: the static command at %.1f deg did not converge (%s); the "
                               "table stops at %.1f deg (beyond: its end slope)", units::toDeg(a),
@@ -306,6 +311,7 @@ ActivityResult Squat::run(KneeModel& knee) {
             }
             grid.push_back(a);
             command.push_back(std::max(0.0, rep.quadriceps_force_N));
+            before = prev;
             prev = rep;
         }
     }
