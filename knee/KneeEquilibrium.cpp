@@ -54,7 +54,7 @@ void KneeEquilibriumSolver::setUnknownForce(double force_N) {
 KneeEquilibriumReport KneeEquilibriumSolver::solve(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
                                                    double quadriceps_guess_N) {
     KneeEquilibriumReport first = newton(tibia_guess, patella_guess, quadriceps_guess_N);
-    if (first.eq.converged) return first;
+    if (first.eq.converged || !relaxOnFailure_) return first;
     relax(tibia_guess, patella_guess, 2.0);
     KneeEquilibriumReport second = newton(knee_.tibiaQ(), knee_.patellaQ(), first.quadriceps_force_N);
     second.eq.relaxed = true;

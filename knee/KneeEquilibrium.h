@@ -36,6 +36,9 @@ public:
     // magnitude (e.g. muscles sharing it, as the squat's controller does); the report's quadriceps_force_N is then
     // that unknown. Empty: the single line again.
     void setUnknownForceApplier(std::function<void(double force_N)> apply) { applyUnknown_ = std::move(apply); }
+    // Whether a stalled Newton is followed by the damped relaxation and a second Newton (default true). Off, a
+    // failed solve costs Newton's iterations only (the relaxation can take seconds, e.g. with muscles pulling).
+    void setRelaxOnFailure(bool relax) { relaxOnFailure_ = relax; }
 
 private:
     void apply(const Eigen::VectorXd& x, double flexion_q);
@@ -49,6 +52,7 @@ private:
     NewtonOptions options_;
     std::function<void(double)> applyUnknown_;
     double unknown_N_ = 0;  // the last unknown force applied (through applyUnknown_)
+    bool relaxOnFailure_ = true;
 };
 
 }  // namespace trochlea

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <functional>
 #include <memory>
 
 namespace trochlea {
@@ -145,6 +146,118 @@ private:
     mutable Memo memo_;
 };
 
+// The start and the feedforward table (Squat.h): the single line's static equilibrium at `from`, then the same
+// with the muscles pulling (the controller sharing the unknown command among the bundles, flexion held, 12
+// unknowns), so that the run starts at rest in equilibrium and does not set the lightly damped patellar modes ringing
+// (kHz, which the integrator would have to follow); the muscles' resultant does not lie on the single line (nor,
+// with a QTAx or a point set for the bundles, near it). Then the static command on a grid of step_rad by
+// continuation from that start, with the same muscles and sharing as the run, so that the command that holds a
+// flexion at rest is the one the controller gives there. Expects the rig set up (load, gravity off, muscles
+// disabled); leaves the muscles enabled with the controller as their law and the knee at the last solution.
+struct FeedforwardSolve {
+    std::string failure;              // non-empty: a start did not converge (`failed` is its report)
+    KneeEquilibriumReport failed, start;
+    SimTK::State startState;
+    std::vector<double> flexion, command_N;  // rad ascending, N
+    std::vector<std::string> notes;   // for the table's header
+};
+FeedforwardSolve solveFeedforward(KneeModel& knee, const std::shared_ptr<SquatController>& controller,
+                                  const ExtensionProfile& profile, double step_rad, const std::function<bool()>& stop) {
+    FeedforwardSolve out;
+    char buf[400];
+    const KneeEquilibriumReport single = solveKneeEquilibriumAt(knee, profile.from, true);
+    if (!single.eq.converged) {
+        out.failed = single;
+        out.failure = "the starting equilibrium (quadriceps force unknown) at " +
+                      std::to_string(units::toDeg(profile.from)) + " deg did not converge: " + single.eq.message;
+        return out;
+    }
+    knee.setQuadricepsForce(0);
+    knee.enableMuscles(true);
+    knee.setMuscleActivationLaw(controller);
+    knee.state().setTime(0);
+    KneeEquilibriumSolver solver(knee, true);
+    solver.setUnknownForceApplier([&knee, &controller](double f) {
+        controller->holdCommand(f);
+        knee.state().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+    });
+    out.start = solver.solve(single.tibia_q, single.eq.q, single.quadriceps_force_N);
+    const KneeEquilibriumReport& start = out.start;
+    std::snprintf(buf, sizeof buf, "start with the muscles: static equilibrium (12 unknowns: 11 coordinates and the "
+                  "command) %s (residual %.2e N, %.2e N m, %d iterations)", start.eq.converged ? "converged" :
+                  "NOT converged", start.eq.residual_force_N, start.eq.residual_moment_Nm, start.eq.iterations);
+    out.notes.push_back(buf);
+    if (!start.eq.converged) {
+        out.failed = start;
+        out.failure = "the starting equilibrium with the muscles at " + std::to_string(units::toDeg(profile.from)) +
+                      " deg did not converge: " + start.eq.message;
+        return out;
+    }
+    out.startState = knee.state();
+    // The table's accuracy: also converged when Newton's next correction is below 0.1 N of command (0.01 x_scale;
+    // 0.01 mm, 1e-4 rad), where the faceted contact's kinks keep the residual above the tolerance (with the bundles
+    // at QTAx 20 deg the solve at 80 deg stalled without it, and the table stopped at 75 deg).
+    solver.options().step_tolerance = 1e-2;
+    // A failed solve ends the table (beyond: the spline's end slope) without the damped relaxation, which with the
+    // muscles took 19-25 s CPU per solve where they saturate (ten times the body weight, 35-40 deg).
+    solver.setRelaxOnFailure(false);
+    std::vector<double>& grid = out.flexion;
+    std::vector<double>& command = out.command_N;
+    grid = {profile.from};
+    command = {std::max(0.0, start.quadriceps_force_N)};
+    const double lo = std::min(profile.from, profile.to), hi = std::max(profile.from, profile.to);
+    const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / step_rad - 1e-9)));
+    KneeEquilibriumReport prev = start, before = start;
+    for (int i = 1; i <= n; ++i) {
+        if (stop && stop()) {
+            out.notes.push_back("controller: the static table stopped at the time limit");
+            break;
+        }
+        const double a = profile.from + (profile.to - profile.from) * i / n;
+        // Guess: the last two solutions extrapolated linearly (equal steps), the last one at the first step.
+        const double w = i >= 2 ? 1.0 : 0.0;
+        SimTK::Vec6 tq = prev.tibia_q + w * (prev.tibia_q - before.tibia_q);
+        const SimTK::Vec6 pq = prev.eq.q + w * (prev.eq.q - before.eq.q);
+        const double fq = std::max(0.0, prev.quadriceps_force_N + w * (prev.quadriceps_force_N -
+                                                                       before.quadriceps_force_N));
+        tq[0] = a * knee.tibiaFlexionSign();
+        const KneeEquilibriumReport rep = solver.solve(tq, pq, fq);
+        if (!rep.eq.converged) {
+            std::snprintf(buf, sizeof buf, "controller: the static command at %.1f deg did not converge (%s); the "
+                          "table stops at %.1f deg (beyond: its end slope)", units::toDeg(a), rep.eq.message.c_str(),
+                          units::toDeg(grid.back()));
+            out.notes.push_back(buf);
+            break;
+        }
+        knee.system().realize(knee.state(), SimTK::Stage::Velocity);
+        if (!controller->evaluate(knee.state()).feasible) {  // the bundles saturate: no static command holds a
+            std::snprintf(buf, sizeof buf, "controller: at %.1f deg the static command needs the bundles beyond full "
+                          "activation; the table stops at %.1f deg (beyond: its end slope)", units::toDeg(a),
+                          units::toDeg(grid.back()));
+            out.notes.push_back(buf);
+            break;
+        }
+        grid.push_back(a);
+        command.push_back(std::max(0.0, rep.quadriceps_force_N));
+        before = prev;
+        prev = rep;
+    }
+    if (grid.size() > 1 && grid[1] < grid[0]) {
+        std::reverse(grid.begin(), grid.end());
+        std::reverse(command.begin(), command.end());
+    }
+    std::string every10 = "static command of the muscles, along their resultant (deg: N):";
+    for (std::size_t i = 0; i < grid.size(); ++i) {
+        const double deg = units::toDeg(grid[i]);
+        if (std::abs(deg - 10 * std::round(deg / 10)) < 1e-6) {
+            std::snprintf(buf, sizeof buf, " %.0f: %.1f", deg, command[i]);
+            every10 += buf;
+        }
+    }
+    out.notes.push_back(every10);
+    return out;
+}
+
 }  // namespace
 
 namespace {
@@ -171,6 +284,21 @@ Squat::Squat(const ModelDescription& m, const SquatSettings& s) : squat_(s) {
     settings_.stop_on_lift_off = m.activity.stop_on_lift_off;
     settings_.integrator = m.activity.integrator_given ? m.activity.integrator : Squat::kDefaultIntegrator;
     settings_.accuracy = m.activity.accuracy;
+}
+
+Squat::Feedforward Squat::solveFeedforward(KneeModel& knee, double step_deg) const {
+    const ModelDescription& d = knee.description();
+    knee.setGravity(SimTK::Vec3(0));
+    knee.enableMuscles(false);
+    knee.setAnkleLoad(squat_.ankle_T, squat_.hip_F, squat_.ankleLoad_N());
+    const auto controller = std::make_shared<SquatController>(knee, squat_, profile_);
+    const FeedforwardSolve ff = trochlea::solveFeedforward(knee, controller, profile_, units::deg(step_deg), {});
+    knee.setMuscleActivationLaw(nullptr);
+    knee.setAnkleLoad(squat_.ankle_T, squat_.hip_F, 0);
+    knee.enableMuscles(false);
+    knee.setGravity(d.gravity_F);
+    knee.setQuadricepsForce(d.quadriceps.force_N);
+    return Feedforward{ff.flexion, ff.command_N, ff.failure};
 }
 
 ActivityResult Squat::run(KneeModel& knee) {
@@ -241,93 +369,21 @@ ActivityResult Squat::run(KneeModel& knee) {
         knee.enableMuscles(false);
         knee.setGravity(d.gravity_F);
     };
-    // The start: the single line's static equilibrium at `from`, then the same with the muscles pulling (the
-    // controller sharing the unknown command among the bundles, flexion held, 12 unknowns), so that the run starts
-    // at rest in equilibrium and does not set the lightly damped patellar modes ringing (kHz, which the integrator
-    // would have to follow). The muscles' resultant does not lie on the single line (nor, with a QTAx or a point
-    // set for the bundles, near it).
-    const KneeEquilibriumReport single = solveKneeEquilibriumAt(knee, profile_.from, true);
-    if (!single.eq.converged) {
-        result.table.addRow(recorder.sample(knee, single.eq));
-        result.ok = false;
-        result.failure = "the starting equilibrium (quadriceps force unknown) at " +
-                         std::to_string(units::toDeg(profile_.from)) + " deg did not converge: " + single.eq.message;
-        restore();
-        return result;
-    }
-    knee.setQuadricepsForce(0);
-    knee.enableMuscles(true);
     controller = std::make_shared<SquatController>(knee, squat_, profile_);
-    knee.setMuscleActivationLaw(controller);
-    knee.state().setTime(0);
-    KneeEquilibriumSolver solver(knee, true);
-    solver.setUnknownForceApplier([&knee, &controller](double f) {
-        controller->holdCommand(f);
-        knee.state().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
-    });
-    const KneeEquilibriumReport start = solver.solve(single.tibia_q, single.eq.q, single.quadriceps_force_N);
-    std::snprintf(buf, sizeof buf, "start with the muscles: static equilibrium (12 unknowns: 11 coordinates and the "
-                  "command) %s (residual %.2e N, %.2e N m, %d iterations)", start.eq.converged ? "converged" :
-                  "NOT converged", start.eq.residual_force_N, start.eq.residual_moment_Nm, start.eq.iterations);
-    result.table.addComment(buf);
-    if (!start.eq.converged) {
-        result.table.addRow(recorder.sample(knee, start.eq));
+    FeedforwardSolve ff = trochlea::solveFeedforward(knee, controller, profile_, units::deg(kTableStepDeg),
+                                           [this] { return deadlinePassed(); });
+    for (const std::string& note : ff.notes) result.table.addComment(note);
+    if (!ff.failure.empty()) {
+        result.table.addRow(recorder.sample(knee, ff.failed.eq));
         result.ok = false;
-        result.failure = "the starting equilibrium with the muscles at " + std::to_string(units::toDeg(profile_.from)) +
-                         " deg did not converge: " + start.eq.message;
-        knee.setMuscleActivationLaw(nullptr);
+        result.failure = ff.failure;
         restore();
         return result;
     }
-    const SimTK::State startState = knee.state();
-    // The feedforward: the static command on a kTableStepDeg grid by continuation from the start, with the same
-    // muscles and sharing as the run (so the command that holds a flexion at rest is the one the controller gives
-    // there), a natural cubic spline between.
-    std::vector<double> grid{profile_.from}, command{std::max(0.0, start.quadriceps_force_N)};
-    {
-        const double lo = std::min(profile_.from, profile_.to), hi = std::max(profile_.from, profile_.to);
-        const int n = std::max(1, static_cast<int>(std::ceil((hi - lo) / units::deg(kTableStepDeg) - 1e-9)));
-        KneeEquilibriumReport prev = start, before = start;
-        for (int i = 1; i <= n; ++i) {
-            if (deadlinePassed()) {
-                result.table.addComment("controller: the static table stopped at the time limit");
-                break;
-            }
-            const double a = profile_.from + (profile_.to - profile_.from) * i / n;
-            // Guess: the last two solutions extrapolated linearly (equal steps), the last one at the first step.
-            const double w = i >= 2 ? 1.0 : 0.0;
-            SimTK::Vec6 tq = prev.tibia_q + w * (prev.tibia_q - before.tibia_q);
-            const SimTK::Vec6 pq = prev.eq.q + w * (prev.eq.q - before.eq.q);
-            const double fq = std::max(0.0, prev.quadriceps_force_N + w * (prev.quadriceps_force_N -
-                                                                           before.quadriceps_force_N));
-            tq[0] = a * knee.tibiaFlexionSign();
-            const KneeEquilibriumReport rep = solver.solve(tq, pq, fq);
-            if (!rep.eq.converged) {
-                std::snprintf(buf, sizeof buf, "controller: the static command at %.1f deg did not converge (%s); the "
-                              "table stops at %.1f deg (beyond: its end slope)", units::toDeg(a),
-                              rep.eq.message.c_str(), units::toDeg(grid.back()));
-                result.table.addComment(buf);
-                break;
-            }
-            grid.push_back(a);
-            command.push_back(std::max(0.0, rep.quadriceps_force_N));
-            before = prev;
-            prev = rep;
-        }
-    }
-    if (grid.size() > 1 && grid[1] < grid[0]) {
-        std::reverse(grid.begin(), grid.end());
-        std::reverse(command.begin(), command.end());
-    }
-    std::string every10 = "static command of the muscles, along their resultant (deg: N):";
-    for (std::size_t i = 0; i < grid.size(); ++i) {
-        const double deg = units::toDeg(grid[i]);
-        if (std::abs(deg - 10 * std::round(deg / 10)) < 1e-6) {
-            std::snprintf(buf, sizeof buf, " %.0f: %.1f", deg, command[i]);
-            every10 += buf;
-        }
-    }
-    result.table.addComment(every10);
+    const std::vector<double>& grid = ff.flexion;
+    const std::vector<double>& command = ff.command_N;
+    const KneeEquilibriumReport& start = ff.start;
+    const SimTK::State& startState = ff.startState;
     controller->setFeedforward(grid, command);
     knee.setState(startState);
     knee.state().setTime(0);

@@ -23,6 +23,9 @@
 
 #include <Simbody.h>
 
+#include <string>
+#include <vector>
+
 namespace trochlea {
 
 // The rig and controller (SquatRig: body weight, share, ankle and hip points, gains; see there and the comment on
@@ -49,6 +52,15 @@ public:
     std::string axisColumn() const override { return "time_s"; }
     std::vector<double> axisValues() const override { return sampleTimes(settings_); }
     const SquatSettings& settings() const { return squat_; }
+
+    // The controller's feedforward alone, solved as run() solves it (the rig's load, gravity off, the muscles sharing
+    // the command) but on a grid of step_deg: flexion (rad, ascending) and the static command (N) over the squat's
+    // range, `failure` non-empty when a start did not converge. Restores the knee's loads as run() does.
+    struct Feedforward {
+        std::vector<double> flexion, command_N;
+        std::string failure;
+    };
+    Feedforward solveFeedforward(KneeModel& knee, double step_deg) const;
 
     static constexpr double kTableStepDeg = 5;
     // bdf2 (DynamicRun.h): on the built-in knee's full squat 3,395 steps / 10,083 force evaluations and 6.5 s user on one
