@@ -1,5 +1,6 @@
 // The squat in a knee rig: moment balance at the static equilibrium, tracking of 0 -> 90 -> 0 deg, and the
 // infeasible muscle sharing reported when the load is beyond the quadriceps.
+#include "engine/NaturalCubicSpline.h"
 #include "engine/Units.h"
 #include "forces/HillMuscle.h"
 #include "knee/KneeEquilibrium.h"
@@ -114,6 +115,77 @@ TEST(Squat, TracksZeroToNinetyAndBack) {
     EXPECT_LT(worst, 1.0);
     EXPECT_GT(deepest, 89.0);
     EXPECT_GT(muscleAtDeepest, 1000.0);
+}
+
+// The feedforward is the command that holds each flexion at rest with the muscles and the controller's sharing.
+// Solved on the run's kTableStepDeg grid and interpolated by the natural cubic spline, it is compared with the same
+// static equilibrium solved independently at every degree of 0..90 deg (its own accuracy 0.1 N). The interpolation
+// error, measured: worst 5.5 N (at 2 deg, where the command is 85 N and curves most: the natural end condition),
+// at most 0.3 % of the command beyond 10 deg. Bounds: the error moves the loop's equilibrium by error / Kp, which
+// must stay below 0.05 deg (8.7 N at the default 10,000 N/rad; the tracking test allows 1 deg), and beyond 10 deg
+// below 0.5 % of the command. The command also grows with flexion over the whole range (the ankle load's moment arm
+// grows faster than the quadriceps').
+TEST(Squat, FeedforwardSplineMatchesTheStaticCommandAtEveryDegree) {
+    ModelDescription d = test::defaultModel();
+    KneeModel knee(d);
+    const Squat squat(d);
+    const Squat::Feedforward fine = squat.solveFeedforward(knee, 1.0);
+    const Squat::Feedforward coarse = squat.solveFeedforward(knee, Squat::kTableStepDeg);
+    ASSERT_TRUE(fine.failure.empty()) << fine.failure;
+    ASSERT_TRUE(coarse.failure.empty()) << coarse.failure;
+    ASSERT_EQ(fine.flexion.size(), 91u) << "the 1 deg table stopped early";
+    ASSERT_EQ(coarse.flexion.size(), static_cast<std::size_t>(90 / Squat::kTableStepDeg + 1));
+    const NaturalCubicSpline spline(coarse.flexion, coarse.command_N);
+    double worst_N = 0, worst_rel_beyond10 = 0, at_deg = 0;
+    for (std::size_t i = 0; i < fine.flexion.size(); ++i) {
+        const double deg = units::toDeg(fine.flexion[i]);
+        EXPECT_NEAR(deg, double(i), 1e-9);
+        const double e = std::abs(spline.valueAt(fine.flexion[i]) - fine.command_N[i]);
+        if (e > worst_N) at_deg = deg;
+        worst_N = std::max(worst_N, e);
+        if (deg > 10) worst_rel_beyond10 = std::max(worst_rel_beyond10, e / fine.command_N[i]);
+        if (i > 0) EXPECT_GT(fine.command_N[i], fine.command_N[i - 1]) << deg << " deg";
+    }
+    const double kp = squat.settings().kp_N_per_rad;
+    std::printf("feedforward on %.0f deg + spline vs every degree: worst %.2f N at %.0f deg (%.4f deg at Kp), beyond 10 "
+                "deg %.3f %%; command %.1f N at 0 deg, %.1f N at 90 deg\n", Squat::kTableStepDeg, worst_N, at_deg,
+                units::toDeg(worst_N / kp), 100 * worst_rel_beyond10, fine.command_N.front(), fine.command_N.back());
+    EXPECT_LT(worst_N / kp, units::deg(0.05));
+    EXPECT_LT(worst_rel_beyond10, 5e-3);
+}
+
+// The bundles re-aimed to QTAx 20 deg (muscles.line_of_action; the single-line quadriceps keeps its anatomical line):
+// the feedforward is solved with the bundles as they are, so the squat tracks as well as with the anatomical line
+// (within 1 deg over the whole cycle at 45 deg/s, every sharing feasible), and it starts at rest in equilibrium: over
+// the first sample (0.01 s, the target moves 0.0006 deg) the flexion moves less than 0.002 deg. (With the single
+// line's feedforward and the 11 coordinates re-solved with flexion held, main's start before this test, the flexion
+// moment was unbalanced and the knee moved 0.017 deg ahead of the target in that time at 20 deg/s.)
+TEST(Squat, TracksWithTheBundlesAtQtax20) {
+    ModelDescription d = test::defaultModel();
+    d.activity.speed = units::deg(45);
+    d.activity.stop_on_lift_off = false;
+    d.muscle_line_of_action.kind = MuscleLineOfAction::Kind::Qtax;
+    d.muscle_line_of_action.qtax = units::deg(20);
+    KneeModel knee(d);
+    Squat squat(d);
+    const ActivityResult r = squat.run(knee);
+    ASSERT_TRUE(r.ok) << r.failure;
+    const auto t = r.table.column("time_s"), flex = r.table.column("flexion_deg");
+    const auto target = r.table.column("target_flexion_deg"), feasible = r.table.column("sharing_feasible");
+    ASSERT_GT(t.back(), 2 * (90.0 / 45.0));
+    ASSERT_NEAR(t[1], 0.01, 1e-12);
+    double worst = 0, deepest = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        worst = std::max(worst, std::abs(flex[i] - target[i]));
+        deepest = std::max(deepest, flex[i]);
+        EXPECT_EQ(feasible[i], 1.0) << "t " << t[i];
+    }
+    const double moved = std::abs(flex[1] - flex[0]);
+    std::printf("QTAx 20: largest tracking error %.3f deg, deepest %.2f deg; first 0.01 s: flexion moved %.5f deg, "
+                "target %.5f deg\n", worst, deepest, moved, target[1] - target[0]);
+    EXPECT_LT(worst, 1.0);
+    EXPECT_GT(deepest, 89.0);
+    EXPECT_LT(moved, 0.002);
 }
 
 // A body weight beyond what the quadriceps can hold: ten times the default (3.7 kN at the ankle). The static
