@@ -208,18 +208,49 @@ void BM_SeatedExtensionCycleDmSemiExplicitEuler2(benchmark::State& st) { seatedC
 BENCHMARK(BM_SeatedExtensionCycleDmSemiExplicitEuler2)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 
 // The whole squat 0 -> 90 -> 0 deg at 20 deg/s in the knee rig (issue 5's target: <= 2 s on one core): the starting
-// equilibrium, the static force table (1 deg grid), the hand-over to the muscles and the integration (9.5 s).
+// equilibria (single line, then the muscles), the feedforward table (5 deg grid, solved with the muscles) and the
+// integration (9.5 s, bdf2 at 1e-3); counters: the integrator's steps and force evaluations. Measured with
+// `taskset -c 0 trochlea run --activity squat` (user time, medians of 3, the machine shared with other builds):
+// before (single-line table on a 1 deg grid, whose solve at 59 deg failed after a 2 s damped relaxation: 4.8 s CPU
+// of it) 5.73 s, 3,395 steps, 10,083 force evaluations; now 1.96 s, 2,057 steps, 8,504 force evaluations (start
+// and table 0.2 s, integration and recording 1.6 s, model build 0.1 s).
 void BM_SquatCycle(benchmark::State& st) {
     const ModelDescription d = defaultModel();
+    ActivityResult r;
     for (auto _ : st) {
         KneeModel knee(d);
         Squat act(d);
-        const ActivityResult r = act.run(knee);
+        r = act.run(knee);
         if (!r.ok) st.SkipWithError(r.failure.c_str());
         st.counters["rows"] = double(r.table.rows().size());
     }
+    for (const std::string& c : r.table.comments()) {
+        int steps = 0, attempted = 0, evaluations = 0;
+        if (std::sscanf(c.c_str(), "integrator work: %d steps (%d attempted), %d force evaluations", &steps, &attempted,
+                        &evaluations) == 3) {
+            st.counters["steps"] = steps;
+            st.counters["force_evaluations"] = evaluations;
+        }
+    }
 }
 BENCHMARK(BM_SquatCycle)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+
+// The squat's non-integration phases alone: both starting equilibria and the feedforward table over 0..90 deg on the
+// run's grid (Squat::kTableStepDeg) and on a 1 deg grid (the old grid's size, for comparison).
+void squatFeedforward(benchmark::State& st, double step_deg) {
+    const ModelDescription d = defaultModel();
+    KneeModel knee(d);
+    const Squat act(d);
+    for (auto _ : st) {
+        const Squat::Feedforward f = act.solveFeedforward(knee, step_deg);
+        if (!f.failure.empty()) st.SkipWithError(f.failure.c_str());
+        st.counters["points"] = double(f.flexion.size());
+    }
+}
+void BM_SquatFeedforward(benchmark::State& st) { squatFeedforward(st, Squat::kTableStepDeg); }
+BENCHMARK(BM_SquatFeedforward)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+void BM_SquatFeedforward1Deg(benchmark::State& st) { squatFeedforward(st, 1.0); }
+BENCHMARK(BM_SquatFeedforward1Deg)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
 
 }  // namespace
 

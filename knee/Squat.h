@@ -62,10 +62,19 @@ public:
     };
     Feedforward solveFeedforward(KneeModel& knee, double step_deg) const;
 
+    // The feedforward table's grid (deg). Interpolation error against the static command solved at every degree
+    // (SquatTest): worst 5.5 N at 2 deg (0.03 deg of flexion at the default Kp), at most 0.3 % beyond 10 deg; 3 deg
+    // would give 3.4 N, 10 deg 32 N. Solve time (bench_knee BM_SquatFeedforward, both starts included): 0.26 s CPU
+    // on the 5 deg grid, 0.55 s on 1 deg.
     static constexpr double kTableStepDeg = 5;
-    // bdf2 (DynamicRun.h): on the built-in knee's full squat 3,395 steps / 10,083 force evaluations and 6.5 s user on one
-    // core, against 108,046 / 254,724 and 35.8 s with SemiExplicitEuler2; over 0 -> 30 -> 0 the PF forces of the two
-    // agree within 2.3 N of an 859 N peak.
+    // bdf2 (DynamicRun.h). The built-in knee's full squat 0 -> 90 -> 0 at 20 deg/s, `taskset -c 0 trochlea run
+    // --activity squat`, user time, medians of 3 on a machine shared with other builds (two load levels): 1.96 s
+    // (3.16 s) against 5.73 s (9.14 s) with the single-line 1 deg table; 2,057 steps / 8,504 force evaluations
+    // (before: 3,395 / 10,083): Newton iterations 4,198, about 2,850 spent by Simbody's CPodes wrapper on the 951
+    // report times (three realizations each), the rest difference-quotient Jacobians. Accuracy: against the same run
+    // at 1e-5 (48,471 steps), PF within 3.1 N of its 5.86 kN peak, TF 2.9 N, flexion 0.007 deg; at 3e-3, 13 N for 6 %
+    // less time, so 1e-3 stays. Tracking 0.158 deg (before 0.416: the old table stopped at 58 deg and was
+    // extrapolated). SemiExplicitEuler2 took 108,046 steps / 254,724 evaluations and 35.8 s before.
     static constexpr const char* kDefaultIntegrator = "bdf2";
 
 private:
