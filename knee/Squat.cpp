@@ -94,8 +94,9 @@ private:
         // The static command at the actual flexion (not the target's) cancels the load's growth with flexion, whose
         // slope (about 2,500 N/rad at 30 deg and 25,000 N/rad at ten times the load) would otherwise subtract from Kp
         // and, once larger, make the loop diverge: the loop's stiffness is then Kp at any load.
+        const double feedforward = std::max(0.0, feedforward_.valueAt(flexion));
         r.command_N = held_ >= 0 ? held_
-                                 : std::max(0.0, std::max(0.0, feedforward_.valueAt(flexion)) + kp_ * (flexion - r.target_rad) +
+                                 : std::max(0.0, feedforward + kp_ * (flexion - r.target_rad) +
                                                      kd_ * (rate - profile_.rate(t)));
         // Each bundle's pull on the patella (insertion last, along the wrapped path) and its active and passive
         // tension at its current length and speed, projected on the bundles' resultant direction (sum F_max,i u_i).
@@ -337,7 +338,7 @@ ActivityResult Squat::run(KneeModel& knee) {
     knee.setGravity(SimTK::Vec3(0));
     knee.enableMuscles(false);
     knee.setAnkleLoad(squat_.ankle_T, squat_.hip_F, squat_.ankleLoad_N());
-    char buf[400];
+    char buf[600];
     std::snprintf(buf, sizeof buf, "squat %.1f -> %.1f -> %.1f deg at %.1f deg/s (cosine speed ramps of %.2f s); "
                   "femur fixed, gravity off; ankle load %.1f N (%.2f x body weight %.1f N) at the tibia's (%.0f, %.0f, "
                   "%.0f) mm toward the hip at the femur's (%.0f, %.0f, %.0f) mm", units::toDeg(profile_.from),
@@ -348,10 +349,11 @@ ActivityResult Squat::run(KneeModel& knee) {
     result.table.addComment(buf);
     const bool unity = !knee.muscles().empty() &&
                        knee.muscles().front()->options().curves == HillMuscleOptions::Curves::Unity;
-    std::snprintf(buf, sizeof buf, "controller (continuous in time, flexion and rate): quadriceps force = static "
-                  "force at the flexion + %.0f N/rad x error + %.0f N s/rad x rate error, shared among %zu Hill "
-                  "bundles ending on the patella (%s, rigid tendon) by min sum F_max l_opt a^2; integrator %s, "
-                  "accuracy %.0e", squat_.kp_N_per_rad,
+    std::snprintf(buf, sizeof buf, "controller (continuous in time, flexion and rate): quadriceps command = static "
+                  "command at the flexion (the muscles' static equilibrium on a %.0f deg grid, natural cubic spline) "
+                  "+ %.0f N/rad x error + %.0f N s/rad x rate error, shared among %zu Hill bundles ending on the "
+                  "patella (%s, rigid tendon; tensions projected on their resultant) by min sum F_max l_opt a^2; "
+                  "integrator %s, accuracy %.0e", kTableStepDeg, squat_.kp_N_per_rad,
                   squat_.kd_Ns_per_rad,
                   static_cast<std::size_t>(std::count_if(knee.muscles().begin(), knee.muscles().end(),
                                                          [&](const HillMuscle* m) {

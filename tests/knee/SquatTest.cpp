@@ -147,8 +147,8 @@ TEST(Squat, FeedforwardSplineMatchesTheStaticCommandAtEveryDegree) {
         if (i > 0) EXPECT_GT(fine.command_N[i], fine.command_N[i - 1]) << deg << " deg";
     }
     const double kp = squat.settings().kp_N_per_rad;
-    std::printf("feedforward on %.0f deg + spline vs every degree: worst %.2f N at %.0f deg (%.4f deg at Kp), beyond 10 "
-                "deg %.3f %%; command %.1f N at 0 deg, %.1f N at 90 deg\n", Squat::kTableStepDeg, worst_N, at_deg,
+    std::printf("feedforward on %.0f deg + spline vs every degree: worst %.2f N at %.0f deg (%.4f deg at Kp), "
+                "beyond 10 deg %.3f %%; command %.1f N at 0 deg, %.1f N at 90 deg\n", Squat::kTableStepDeg, worst_N, at_deg,
                 units::toDeg(worst_N / kp), 100 * worst_rel_beyond10, fine.command_N.front(), fine.command_N.back());
     EXPECT_LT(worst_N / kp, units::deg(0.05));
     EXPECT_LT(worst_rel_beyond10, 5e-3);
