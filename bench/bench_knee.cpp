@@ -212,8 +212,9 @@ BENCHMARK(BM_SeatedExtensionCycleDmSemiExplicitEuler2)->Unit(benchmark::kSecond)
 // integration (9.5 s, bdf2 at 1e-3); counters: the integrator's steps and force evaluations. Measured with
 // `taskset -c 0 trochlea run --activity squat` (user time, medians of 3, the machine shared with other builds):
 // before (single-line table on a 1 deg grid, whose solve at 59 deg failed after a 2 s damped relaxation: 4.8 s CPU
-// of it) 5.73 s, 3,395 steps, 10,083 force evaluations; now 1.96 s, 2,057 steps, 8,504 force evaluations (start
-// and table 0.2 s, integration and recording 1.6 s, model build 0.1 s).
+// of it) 4.65 s, 3,395 steps, 10,083 force evaluations; now 1.56 s, 2,057 steps, 8,504 force evaluations (both with
+// main's contact code at 43fc9a1; on a loaded machine earlier 5.73 s against 1.96 s: start and table 0.2 s,
+// integration and recording 1.6 s, model build 0.1 s).
 void BM_SquatCycle(benchmark::State& st) {
     const ModelDescription d = defaultModel();
     ActivityResult r;

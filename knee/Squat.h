@@ -68,8 +68,9 @@ public:
     // on the 5 deg grid, 0.55 s on 1 deg.
     static constexpr double kTableStepDeg = 5;
     // bdf2 (DynamicRun.h). The built-in knee's full squat 0 -> 90 -> 0 at 20 deg/s, `taskset -c 0 trochlea run
-    // --activity squat`, user time, medians of 3 on a machine shared with other builds (two load levels): 1.96 s
-    // (3.16 s) against 5.73 s (9.14 s) with the single-line 1 deg table; 2,057 steps / 8,504 force evaluations
+    // --activity squat`, user time, medians of 3: 1.56 s against 4.65 s with the single-line 1 deg table (main at
+    // 43fc9a1, with its contact speed-ups, core not contended); earlier, on a machine loaded by other builds, 1.96 s
+    // (3.16 s) against 5.73 s (9.14 s). 2,057 steps / 8,504 force evaluations
     // (before: 3,395 / 10,083): Newton iterations 4,198, about 2,850 spent by Simbody's CPodes wrapper on the 951
     // report times (three realizations each), the rest difference-quotient Jacobians. Accuracy: against the same run
     // at 1e-5 (48,471 steps), PF within 3.1 N of its 5.86 kN peak, TF 2.9 N, flexion 0.007 deg; at 3e-3, 13 N for 6 %
