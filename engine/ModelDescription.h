@@ -267,6 +267,7 @@ struct QuadricepsLoad {
     Vec3 wrap_centre_F{0};
     Vec3 wrap_axis_F{0, 0, 1};
     double wrap_radius = 0;
+    Vec3 wrap_side_F{0};                  // zero: the shorter way around; else the side it wraps on (OpenSim quadrant)
 };
 
 // One point of a cartilage separator: a position on the trochlea and its outward unit normal, femur frame (m).

@@ -563,6 +563,20 @@ private:
                                   "(the sweep's quadriceps line wraps as stated below)");
     }
 
+    // The side a cylinder's quadrant ("x", "+x", "-y", ...) keeps a wrapping path on, in the body frame; zero for
+    // "all" and the axial "z" (no choice of the way around).
+    static Vec3 quadrantSide(const WrapSurfaceDescription& w) {
+        std::string qn = w.quadrant;
+        double sign = 1;
+        if (!qn.empty() && (qn[0] == '+' || qn[0] == '-')) {
+            sign = qn[0] == '-' ? -1 : 1;
+            qn = qn.substr(1);
+        }
+        if (qn == "x" || qn == "X") return sign * w.X_BW.R().x().asVec3();
+        if (qn == "y" || qn == "Y") return sign * w.X_BW.R().y().asVec3();
+        return Vec3(0);
+    }
+
     void quadriceps() {
         std::vector<const MuscleDescription*> chosen;
         for (const auto& mu : m_.muscles)
@@ -596,8 +610,12 @@ private:
                 q.wrap_centre_F = w.X_BW.p();
                 q.wrap_axis_F = w.X_BW.R().z().asVec3();
                 q.wrap_radius = w.radius;
+                q.wrap_side_F = quadrantSide(w);
                 wrapText = "wrapping over " + w.name + " (radius " + fmt(units::toMm(w.radius)) + " mm; its quadrant '" +
-                           w.quadrant + "' is not enforced)";
+                           w.quadrant + "' " +
+                           (q.wrap_side_F.normSqr() > 0 ? "chooses the way around: the side of the wrap frame's " +
+                                                              w.quadrant + " axis)"
+                                                        : "does not choose the way around: the shorter one)");
             }
         m_.import_summary.push_back("quadriceps load for the sweep: " + fmt(q.force_N) + " N from the patella toward "
                                     "the last femoral path point of " + joinNames(names) + ", " + wrapText);

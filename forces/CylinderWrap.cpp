@@ -50,8 +50,14 @@ WrapPath calcCylinderWrap(const Vec3& p_I, const Vec3& p_O, const WrapCylinder& 
     const double alpha_I = std::acos(r / d_I), alpha_O = std::acos(r / d_O);
     const double arc_ccw = wrapAngle((phi_O - alpha_O) - (phi_I + alpha_I));
     const double arc_cw = wrapAngle((phi_I - alpha_I) - (phi_O + alpha_O));
-    const double s = arc_ccw <= arc_cw ? 1.0 : -1.0;
-    const double arc = std::min(arc_ccw, arc_cw);
+    double s = arc_ccw <= arc_cw ? 1.0 : -1.0;
+    if (cylinder.side.normSqr() > 0) {  // the way whose arc midpoint lies farther along `side`
+        const Vec2 side(~cylinder.side * e1, ~cylinder.side * e2);
+        auto along = [&](double theta) { return std::cos(theta) * side[0] + std::sin(theta) * side[1]; };
+        const double mid_ccw = phi_I + alpha_I + 0.5 * arc_ccw, mid_cw = phi_I - alpha_I - 0.5 * arc_cw;
+        s = along(mid_ccw) >= along(mid_cw) ? 1.0 : -1.0;
+    }
+    const double arc = s > 0 ? arc_ccw : arc_cw;
     const double theta_I = phi_I + s * alpha_I, theta_O = phi_O - s * alpha_O;
 
     const double L_I = std::sqrt(d_I * d_I - r * r), L_O = std::sqrt(d_O * d_O - r * r);

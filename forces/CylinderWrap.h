@@ -10,6 +10,11 @@ struct WrapCylinder {
     SimTK::Vec3 centre{0};        // a point on the axis
     SimTK::Vec3 axis{0, 0, 1};    // need not be unit
     double radius = 0;
+    // Zero: of the two ways around, the shorter. Nonzero: the way whose arc midpoint lies farther along `side`
+    // (OpenSim's wrap quadrant, e.g. "+x" of the wrap frame), so the path does not jump to the other side of the
+    // cylinder where the two ways are equally long. A straight segment that misses the cylinder stays straight
+    // on either side (OpenSim would wrap a segment passing on the forbidden side; not done here).
+    SimTK::Vec3 side{0};
 };
 
 struct WrapPath {

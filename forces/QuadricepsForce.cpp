@@ -89,7 +89,7 @@ QuadricepsForce::LineF QuadricepsForce::calcLineF(const SimTK::State& state) con
     }
     if ((load_.p_F_origin - line.p_FI).norm() == 0) return line;  // no direction: zero force
     WrapCylinder cylinder;
-    if (load_.wrap) cylinder = {load_.wrap_centre_F, load_.wrap_axis_F, load_.wrap_radius};
+    if (load_.wrap) cylinder = {load_.wrap_centre_F, load_.wrap_axis_F, load_.wrap_radius, load_.wrap_side_F};
     line.path = calcCylinderWrap(line.p_FI, load_.p_F_origin, cylinder);  // radius 0: straight
     return line;
 }

@@ -65,6 +65,8 @@ TEST(OsimSmallModel, ImportsEachSupportedElement) {
     EXPECT_EQ(m.wrap_surfaces[0].kind, WrapSurfaceDescription::Kind::Cylinder);
     EXPECT_LT((m.wrap_surfaces[0].X_BW.p() - Vec3(0.01, 0.01, 0)).norm(), 1e-12);
     EXPECT_TRUE(m.quadriceps.wrap);
+    // Quadrant "x": the tendon wraps on the side of the wrap frame's +x axis, whatever way around is shorter.
+    EXPECT_LT((m.quadriceps.wrap_side_F - m.wrap_surfaces[0].X_BW.R().x().asVec3()).norm(), 1e-12);
     EXPECT_LT((m.quadriceps.p_F_origin - Vec3(0.03, 0.22, 0.02)).norm(), 1e-12);
 
     ASSERT_EQ(m.contact_pairs.size(), 1u);

@@ -116,6 +116,35 @@ TEST(QuadricepsForce, WrapTangentFromBelowTheAxis) {
     EXPECT_NEAR(back.length, std::sqrt(d * d - r * r) + std::sqrt(D * D - r * r) + r * arc, 1e-14);
 }
 
+TEST(QuadricepsForce, WrapSideKeepsThePathOnOneSideOfTheCylinder) {
+    // Insertion below the axis, origin a little posterior: unconstrained, the shorter way is posterior (-x); with
+    // side +x the path goes anterior, the longer way, tangent at asin(r/d) anterior of the axis direction, with
+    // the arc from the insertion's tangent point over +x to the origin's.
+    const double r = 0.03, d = 0.05;
+    const Vec3 I(0, -d, 0), O(-0.01, 0.25, 0);
+    WrapCylinder cylinder{Vec3(0), Vec3(0, 0, 1), r};
+    const double beta = std::asin(r / d);
+    EXPECT_LT(calcCylinderWrap(I, O, cylinder).u_I[0], 0);
+    cylinder.side = Vec3(1, 0, 0);
+    const WrapPath front = calcCylinderWrap(I, O, cylinder);
+    ASSERT_TRUE(front.wraps);
+    EXPECT_LT((front.u_I - Vec3(std::sin(beta), std::cos(beta), 0)).norm(), 1e-14);
+    EXPECT_GT(front.p_arc_mid[0], 0);
+    const double D = O.norm();
+    const double arc = Pi - std::acos(r / d) - std::acos(r / D) + std::atan2(0.01, 0.25);  // the long way
+    EXPECT_NEAR(front.length, std::sqrt(d * d - r * r) + std::sqrt(D * D - r * r) + r * arc, 1e-14);
+    // Side -x with the origin anterior: the posterior way although it is longer; mirror image of the above.
+    cylinder.side = Vec3(-1, 0, 0);
+    const WrapPath back = calcCylinderWrap(I, Vec3(0.01, 0.25, 0), cylinder);
+    EXPECT_LT((back.u_I - Vec3(-std::sin(beta), std::cos(beta), 0)).norm(), 1e-14);
+    EXPECT_NEAR(back.length, front.length, 1e-14);
+    // Across the axis the direction is continuous with a side (it jumps without one).
+    cylinder.side = Vec3(1, 0, 0);
+    const Vec3 u_a = calcCylinderWrap(I, Vec3(-1e-6, 0.25, 0), cylinder).u_I;
+    const Vec3 u_b = calcCylinderWrap(I, Vec3(1e-6, 0.25, 0), cylinder).u_I;
+    EXPECT_LT((u_a - u_b).norm(), 1e-4);
+}
+
 TEST(QuadricepsForce, NoWrapWhenTheLineMissesTheCylinderOrStartsInside) {
     const double r = 0.03;
     const WrapCylinder cylinder{Vec3(0), Vec3(0, 0, 1), r};

@@ -1,5 +1,5 @@
 // The free tibia on the Grand Challenge DM knee (OpenSim import, read where it lies; skipped without ../shared):
-// the quasi-static sweep with the tibia's other five coordinates in equilibrium, and the seated extension end to
+// the quasi-static sweep 0-120 deg with the tibia's other five coordinates in equilibrium, and the seated extension end to
 // end, both from the model's default pose.
 #include "TestPaths.h"
 
@@ -18,25 +18,41 @@ using namespace trochlea;
 
 namespace {
 
-TEST(DmFreeTibia, SweepConvergesFrom0To90) {
+TEST(DmFreeTibia, SweepConvergesFrom0To120WithThePatellaInTheGroove) {
+    // Issue 4 part 3: from the model's default pose, equilibrium at every angle of 0-120 deg. Until the
+    // quadriceps line kept to its wrap cylinder's quadrant (+x, anterior), its straight line crossed the
+    // cylinder's axis near 120 deg, the "shorter way around" jumped to the posterior side, and the patella was
+    // pulled out of the groove (no PF contact, patellar flexion 45 deg at 120 deg of knee flexion).
     const std::string dir = test::dmGeometryDir();
     if (dir.empty()) GTEST_SKIP() << "shared DM folder (../shared/geometry/grand-challenge-dm) is absent";
     ModelDescription d = loadAnyModel(dir + "/DM.osim");
     ASSERT_TRUE(d.tf_contact.has_value());  // from the femur-tibia Smith2018ArticularContactForce
     d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(90);
+    d.sweep.flexion_to = units::deg(120);
     d.sweep.flexion_step = units::deg(10);
     KneeModel knee(d);
     QuasiStaticSweep sweep(d.sweep, true);
     const ActivityResult r = sweep.run(knee);
     ASSERT_TRUE(r.ok) << r.failure;
-    ASSERT_EQ(r.table.rows().size(), 10u);
+    ASSERT_EQ(r.table.rows().size(), 13u);
     const auto res = r.table.column("eq_residual_force_N"), med = r.table.column("tf_contact_medial_N"),
-               lat = r.table.column("tf_contact_lateral_N"), pf = r.table.column("pf_contact_total_N");
+               lat = r.table.column("tf_contact_lateral_N"), pf = r.table.column("pf_contact_total_N"),
+               conv = r.table.column("eq_converged"), knee_flex = r.table.column("flexion_deg"),
+               pat_flex = r.table.column("patella_flexion_deg"), tilt = r.table.column("patella_tilt_deg"),
+               shift = r.table.column("patella_shift_mm"), boi = r.table.column("boi");
     for (std::size_t i = 0; i < res.size(); ++i) {
+        EXPECT_EQ(conv[i], 1.0) << "row " << i;
         EXPECT_LE(res[i], 1e-6) << "row " << i;
         EXPECT_GT(med[i] + lat[i], 1.0) << "row " << i;  // the tibia rests on the femur
-        EXPECT_GT(pf[i], 0.0) << "row " << i;            // the patella on the femoral component
+        EXPECT_GT(pf[i], 1.0) << "row " << i;            // the patella presses on the femoral component
+        // In the groove: tilt within 20 deg, shift within 10 mm, bisect offset near the middle (0.75 is
+        // subluxation), the patella flexing with the knee and less than it (about 0.6-0.8 x in flexion).
+        EXPECT_LT(std::abs(tilt[i]), 20.0) << "row " << i;
+        EXPECT_LT(std::abs(shift[i]), 10.0) << "row " << i;
+        EXPECT_GT(boi[i], 0.3) << "row " << i;
+        EXPECT_LT(boi[i], 0.7) << "row " << i;
+        if (i > 0) EXPECT_GT(pat_flex[i], pat_flex[i - 1]) << "row " << i;
+        if (knee_flex[i] >= 30) EXPECT_LT(pat_flex[i], knee_flex[i]) << "row " << i;
     }
 }
 
