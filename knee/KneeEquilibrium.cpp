@@ -160,7 +160,7 @@ KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bo
     const ModelDescription& d = knee.description();
     KneeEquilibriumSolver solver(knee, quadricepsUnknown);
     const double from = d.reference_flexion;
-    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(flexion - from) / SimTK::convertDegreesToRadians(5.0))));
+    const int steps = continuationSteps(flexion - from, SimTK::convertDegreesToRadians(5.0));
     SimTK::Vec6 tib = unloadedTibiaGuess(knee, tibiaPoseToQ(tibiaPoseAt(d.tibia_path, from), d.side), 50.0);
     SimTK::Vec6 pat = patellaPoseToQ(d.patella_initial, d.side);
     double quad = d.quadriceps.force_N;
@@ -177,22 +177,45 @@ KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bo
     return rep;
 }
 
+int continuationSteps(double span_rad, double step_rad) {
+    // The span in steps of at most step_rad; a span that is a whole number of steps up to rounding (70 deg in
+    // 1 deg steps is 70.00000000000001 steps in rad) is not given an extra step.
+    const double steps = std::abs(span_rad) / step_rad;
+    return std::max(1, static_cast<int>(std::ceil(steps - 1e-9 * std::max(1.0, steps))));
+}
+
 StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEquilibriumReport& start, double from,
                                                  double to, double step_rad, const std::function<bool()>& stop) {
     KneeEquilibriumSolver solver(knee, true);
-    const int n = std::max(1, static_cast<int>(std::ceil(std::abs(to - from) / step_rad)));
+    const int n = continuationSteps(to - from, step_rad);
     std::vector<std::pair<double, double>> rows{{from, start.quadriceps_force_N}};
     StaticQuadricepsTable table;
-    KneeEquilibriumReport prev = start;
+    KneeEquilibriumReport prev = start, prev2;
+    bool havePrev2 = false;
     for (int i = 1; i <= n; ++i) {
         if (stop && stop()) {
             table.stopped = "time limit";
             break;
         }
         const double a = from + (to - from) * i / n;
-        SimTK::Vec6 tq = prev.tibia_q;
+        // Predictor: the secant through the last two solutions (equal steps), i.e. the neighbour's pose moved
+        // along the path's tangent; from the neighbour itself at the first step. On the DM knee this cut the
+        // Newton iterations per 1 deg step from 10-21 to 3.
+        SimTK::Vec6 tq = prev.tibia_q, pq = prev.eq.q;
+        double fq = prev.quadriceps_force_N;
+        if (havePrev2) {
+            tq = 2 * prev.tibia_q - prev2.tibia_q;
+            pq = 2 * prev.eq.q - prev2.eq.q;
+            fq = std::max(0.0, 2 * prev.quadriceps_force_N - prev2.quadriceps_force_N);
+        }
         tq[0] = a * knee.tibiaFlexionSign();
-        const KneeEquilibriumReport rep = solver.solve(tq, prev.eq.q, prev.quadriceps_force_N);
+        KneeEquilibriumReport rep = solver.solve(tq, pq, fq);
+        if (!rep.eq.converged && havePrev2) {  // the predictor overshot (a kink in the path): from the neighbour
+            SimTK::Vec6 t = prev.tibia_q;
+            t[0] = tq[0];
+            const KneeEquilibriumReport again = solver.solve(t, prev.eq.q, prev.quadriceps_force_N);
+            if (again.eq.converged || again.eq.residual_force_N < rep.eq.residual_force_N) rep = again;
+        }
         if (!rep.eq.converged) {
             char buf[300];
             std::snprintf(buf, sizeof buf, "the static quadriceps force at %.1f deg did not converge (%s); the "
@@ -202,7 +225,9 @@ StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEqui
             break;
         }
         rows.emplace_back(a, rep.quadriceps_force_N);
+        prev2 = prev;
         prev = rep;
+        havePrev2 = true;
     }
     std::sort(rows.begin(), rows.end());
     for (const auto& [a, f] : rows) {

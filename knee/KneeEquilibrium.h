@@ -59,8 +59,14 @@ SimTK::Vec6 unloadedTibiaGuess(KneeModel& knee, const SimTK::Vec6& tibia_q, doub
 // quadriceps force is solved for at every step (guess: the model's force). Leaves the knee at the solution.
 KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bool quadricepsUnknown);
 
+// The number of equal continuation steps of at most step_rad (rad) that cover span_rad: ceil(|span| / step), but a
+// span that is a whole number of steps up to rounding gets no extra step. At least 1.
+int continuationSteps(double span_rad, double step_rad);
+
 // The quadriceps force that holds each flexion in static equilibrium (12 unknowns), from `start` (solved at `from`)
-// by continuation toward `to` in steps of at most step_rad; flexion ascending (rad), force in N. The table stops
+// by continuation toward `to` in continuationSteps(to - from, step_rad) equal steps, each solve starting from the
+// secant through the last two solutions (from the last one at the first step, and again when the secant's solve
+// fails); flexion ascending (rad), force in N. The table stops
 // early where a solve fails (`stopped` says where and why) or when `stop` returns true. Leaves the knee's state at
 // the last solution.
 struct StaticQuadricepsTable {

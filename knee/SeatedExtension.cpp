@@ -131,10 +131,10 @@ ActivityResult SeatedExtension::run(KneeModel& knee) {
     result.table.addComment(buf);
 
     // The static quadriceps force on the table's grid, by continuation from the turning point `to` back to the
-    // start `from` (on the built-in knee the 1-deg steps from 80 deg down to 60 deg each took 30-60 Newton
-    // iterations and three of them a damped relaxation, 5.6 s in all; from 10 deg up, 5 iterations each, 0.35 s),
-    // then the starting equilibrium at `from` from the table's last solution. Where the table stops short, the
-    // start is solved by continuation from the model's reference flexion instead.
+    // start `from`, then the starting equilibrium at `from` from the table's last solution. Where the table stops
+    // short, the start is solved by continuation from the model's reference flexion instead. With the table's
+    // secant predictor both directions take about 3 Newton iterations per 1 deg step (DM: 1.3 s up, 1.2 s down;
+    // built-in: 0.17 s up, 0.28 s down); the start at 10 deg is the cheaper one (DM 0.6 s against 2.6 s at 80).
     double startAt = profile_.to;
     KneeEquilibriumReport start = solveKneeEquilibriumAt(knee, startAt, true);
     StaticQuadricepsTable table;

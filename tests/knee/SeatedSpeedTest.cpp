@@ -73,13 +73,28 @@ TEST(SeatedExtensionTable, StaticForceDoesNotDependOnTheContinuationDirection) {
     ASSERT_TRUE(atHi.eq.converged) << atHi.eq.message;
     const StaticQuadricepsTable down = solveStaticQuadricepsTable(knee, atHi, hi, lo, step);
     ASSERT_TRUE(down.stopped.empty()) << down.stopped;
-    ASSERT_GE(up.flexion.size(), 7u);  // 1 deg or a little less (the step count rounds up)
+    ASSERT_EQ(up.flexion.size(), 7u);  // 60, 61, ..., 66 deg
     ASSERT_EQ(down.flexion.size(), up.flexion.size());
     for (std::size_t i = 0; i < up.flexion.size(); ++i) {
+        EXPECT_NEAR(up.flexion[i], lo + i * step, 1e-12);
         EXPECT_NEAR(up.flexion[i], down.flexion[i], 1e-12);
         EXPECT_GT(up.force[i], 10.0);
         EXPECT_NEAR(up.force[i], down.force[i], 0.01) << "at " << units::toDeg(up.flexion[i]) << " deg";
     }
+}
+
+// The step count of a continuation: whole numbers of steps up to rounding in rad get no extra step (6 deg in
+// 1 deg steps used to give 7 steps, 8 table points), a fraction rounds up, and a zero span still takes one step.
+TEST(SeatedExtensionTable, ContinuationStepsDoNotRoundAWholeSpanUp) {
+    const double step = units::deg(1);
+    EXPECT_EQ(continuationSteps(units::deg(66) - units::deg(60), step), 6);  // 6.000000000000008 in rad
+    EXPECT_EQ(continuationSteps(units::deg(16) - units::deg(10), step), 6);
+    EXPECT_EQ(continuationSteps(units::deg(80) - units::deg(10), step), 70);
+    EXPECT_EQ(continuationSteps(units::deg(10) - units::deg(80), step), 70);
+    EXPECT_EQ(continuationSteps(units::deg(90), units::deg(5)), 18);
+    EXPECT_EQ(continuationSteps(units::deg(6.5), step), 7);
+    EXPECT_EQ(continuationSteps(units::deg(6.001), step), 7);
+    EXPECT_EQ(continuationSteps(0, step), 1);
 }
 
 }  // namespace
