@@ -192,6 +192,7 @@ struct FemoralWrapCylinder {
     Vec3 centre_F{0};
     Vec3 axis_F{0, 0, 1};
     double radius = 0;
+    Vec3 side_F{0};  // zero: the shorter way around; else the side it wraps on (OpenSim quadrant, CylinderWrap.h)
 };
 
 // A Hill-type muscle crossing the knee, with OpenSim's parameters (Millard 2012 or Thelen 2003), its path in the

@@ -83,6 +83,7 @@ public:
         ligaments();
         muscles();
         wrapSurfaces();
+        muscleWraps();
         quadriceps();
         markers();
         for (const OsimNote& n : doc_.not_understood)
@@ -575,6 +576,27 @@ private:
         if (qn == "x" || qn == "X") return sign * w.X_BW.R().x().asVec3();
         if (qn == "y" || qn == "Y") return sign * w.X_BW.R().y().asVec3();
         return Vec3(0);
+    }
+
+    // Each muscle wraps over the first femoral cylinder of its path's wrap list (every segment may wrap, on the
+    // cylinder's quadrant side); other wrap objects (ellipsoids, cylinders on the tibia) are left out.
+    void muscleWraps() {
+        std::vector<std::string> wrapped;
+        for (MuscleDescription& mu : m_.muscles)
+            for (const std::string& name : mu.wrap_surfaces) {
+                const auto w = std::find_if(m_.wrap_surfaces.begin(), m_.wrap_surfaces.end(),
+                                            [&](const WrapSurfaceDescription& x) { return x.name == name; });
+                if (w == m_.wrap_surfaces.end() || w->kind != WrapSurfaceDescription::Kind::Cylinder ||
+                    w->body != BodyId::Femur)
+                    continue;
+                mu.wrap_cylinder = FemoralWrapCylinder{w->X_BW.p(), w->X_BW.R().z().asVec3(), w->radius,
+                                                       quadrantSide(*w)};
+                wrapped.push_back(mu.name + " over " + w->name);
+                break;
+            }
+        if (!wrapped.empty())
+            m_.import_summary.push_back("muscles wrapping over a femoral cylinder (its quadrant's side): " +
+                                        joinNames(wrapped));
     }
 
     void quadriceps() {

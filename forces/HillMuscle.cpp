@@ -38,7 +38,7 @@ std::optional<BundleWrap> wrapOf(const MuscleDescription& muscle,
     const FemoralWrapCylinder& c = *muscle.wrap_cylinder;
     check(std::isfinite(c.radius) && c.radius > 0, muscle.name, "wrap cylinder radius must be positive");
     check(c.axis_F.norm() > 0, muscle.name, "wrap cylinder axis is zero");
-    return BundleWrap{femur, WrapCylinder{c.centre_F, c.axis_F, c.radius}};
+    return BundleWrap{femur, WrapCylinder{c.centre_F, c.axis_F, c.radius, c.side_F}};
 }
 
 BundlePath pathOf(const MuscleDescription& muscle, const std::array<SimTK::MobilizedBodyIndex, 3>& bodyIndexById) {
