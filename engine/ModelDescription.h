@@ -192,6 +192,7 @@ struct FemoralWrapCylinder {
     Vec3 centre_F{0};
     Vec3 axis_F{0, 0, 1};
     double radius = 0;
+    Vec3 side_F{0};  // zero: the shorter way around; else the side it wraps on (OpenSim quadrant, CylinderWrap.h)
 };
 
 // A Hill-type muscle crossing the knee, with OpenSim's parameters (Millard 2012 or Thelen 2003), its path in the
@@ -267,6 +268,7 @@ struct QuadricepsLoad {
     Vec3 wrap_centre_F{0};
     Vec3 wrap_axis_F{0, 0, 1};
     double wrap_radius = 0;
+    Vec3 wrap_side_F{0};                  // zero: the shorter way around; else the side it wraps on (OpenSim quadrant)
 };
 
 // One point of a cartilage separator: a position on the trochlea and its outward unit normal, femur frame (m).
