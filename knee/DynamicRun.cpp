@@ -27,6 +27,19 @@ std::string faultOf(const KneeRecorder& rec, const std::vector<double>& row, con
     }
     const double quad = rec.value(row, "quadriceps_force_N"), pf = rec.value(row, "pf_contact_total_N");
     if (quad > 1 && pf == 0) return "the patella lost contact with the femoral component under quadriceps load";
+    if (s.target_flexion) {
+        const double flexion = units::deg(rec.value(row, "flexion_deg"));
+        const double target = s.target_flexion(rec.value(row, "time_s"));
+        if (std::abs(flexion - target) > s.max_tracking_error) {
+            char buf[200];
+            std::snprintf(buf, sizeof buf,
+                          "the knee lost its target flexion (target %.2f deg, %.1f deg away, limit %.1f deg): the "
+                          "muscles cannot hold it",
+                          units::toDeg(target), units::toDeg(std::abs(flexion - target)),
+                          units::toDeg(s.max_tracking_error));
+            return buf;
+        }
+    }
     if (s.stop_on_lift_off) {
         const double med = rec.value(row, "tf_contact_medial_N"), lat = rec.value(row, "tf_contact_lateral_N");
         char buf[160];
@@ -75,7 +88,6 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
         owned = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(knee.system());
     else
         owned = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(knee.system());
-    if (settings.control) settings.control(start);
     SimTK::Integrator& integ = *owned;
     integ.setAccuracy(settings.accuracy);
     integ.setConstraintTolerance(1e-6);
@@ -110,21 +122,7 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
         }
         if (k > 0) {
             try {
-                SimTK::Integrator::SuccessfulStepStatus st;
-                if (settings.control) {
-                    // Control updates between the samples; the state change is handed to the integrator as an event.
-                    const double t0 = (k - 1) * settings.sample_interval_s;
-                    const int m = std::max(1, static_cast<int>(std::ceil(settings.sample_interval_s /
-                                                                         settings.control_interval_s - 1e-9)));
-                    for (int j = 1; j <= m; ++j) {
-                        st = ts.stepTo(j == m ? t : t0 + j * settings.sample_interval_s / m);
-                        if (st == SimTK::Integrator::EndOfSimulation) break;
-                        settings.control(integ.updAdvancedState());
-                        integ.reinitialize(SimTK::Stage::Dynamics, false);
-                    }
-                } else {
-                    st = ts.stepTo(t);
-                }
+                const SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(t);
                 if (st == SimTK::Integrator::EndOfSimulation || ts.getTime() < t - 1e-9) {
                     knee.setState(ts.getState());
                     result.ok = false;

@@ -43,11 +43,10 @@ struct DynamicRunSettings {
     double lift_off_min_load_N = 20;   // a condyle lifts off: zero load while the other carries more than this
     double dislocation_boi = 1.0;      // the patella dislocates: BOI beyond this (all of it lateral of the sulcus)
     std::function<bool()> time_limit_passed;  // checked between samples (a study case's time limit); may be empty
-    // A discrete-time controller (may be empty): called with the integrator's state at t = 0 and then every
-    // control_interval_s (sample times included), it may change Dynamics-stage variables (e.g. activations), held
-    // until its next call (zero-order hold, as computed muscle control updates its controls).
-    std::function<void(SimTK::State&)> control;
-    double control_interval_s = 0.005;
+    // A tracking activity's target flexion at time t (rad; may be empty) and the largest |flexion - target| (rad)
+    // a sample may show before the run stops as a knee that lost control (the muscles cannot hold it).
+    std::function<double(double)> target_flexion;
+    double max_tracking_error = SimTK::convertDegreesToRadians(20.0);
 };
 
 // The sample times of a run (s): 0, interval, ... up to duration.
@@ -56,7 +55,8 @@ std::vector<double> sampleTimes(const DynamicRunSettings& settings);
 // Integrates from the knee's working state (time reset to 0) to duration_s, appending one row per sample to
 // result.table (which must come from recorder.makeTable; row 0 carries startReport's eq_* values). Stops with result.ok = false and a one-line reason
 // naming the time, flexion and what happened on an integrator failure, a non-finite output, a dislocating
-// patella or (when enabled) a condyle lifting off; the rows so far stay, the knee is left at the last state.
+// patella, (when enabled) a condyle lifting off or (with a target) a flexion that left its target by more than
+// max_tracking_error; the rows so far stay, the knee is left at the last state.
 void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const DynamicRunSettings& settings,
                         const EquilibriumReport& startReport, ActivityResult& result);
 

@@ -108,6 +108,7 @@ SeatedExtension::SeatedExtension(const ModelDescription& m) {
     settings_.stop_on_lift_off = m.activity.stop_on_lift_off;
     settings_.integrator = m.activity.integrator_given ? m.activity.integrator : kDefaultIntegrator;
     settings_.accuracy = m.activity.accuracy;
+    settings_.target_flexion = [p = profile_](double t) { return p.flexion(t); };
 }
 
 ActivityResult SeatedExtension::run(KneeModel& knee) {

@@ -285,6 +285,7 @@ Squat::Squat(const ModelDescription& m, const SquatSettings& s) : squat_(s) {
     settings_.stop_on_lift_off = m.activity.stop_on_lift_off;
     settings_.integrator = m.activity.integrator_given ? m.activity.integrator : Squat::kDefaultIntegrator;
     settings_.accuracy = m.activity.accuracy;
+    settings_.target_flexion = [p = profile_](double t) { return p.flexion(t); };
 }
 
 Squat::Feedforward Squat::solveFeedforward(KneeModel& knee, double step_deg) const {

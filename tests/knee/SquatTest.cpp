@@ -192,7 +192,8 @@ TEST(Squat, TracksWithTheBundlesAtQtax20) {
 // single-line force grows with flexion (925 N at 30 deg and 1354 N at 40 deg for the default 368 N in the test
 // above), so from 0 deg the squat needs more than the five bundles' 11.8 kN of maximum isometric force before
 // 40 deg. The sharing then hits full activation and says so in the table (sharing_feasible 0, a positive shortfall,
-// every bundle at activation 1) instead of hiding it; the run may fail afterwards (the knee cannot be held).
+// every bundle at activation 1) instead of hiding it. The knee then cannot be held: the run stops, rows kept, once
+// flexion leaves its target by more than DynamicRunSettings::max_tracking_error (20 deg), well before 90 deg.
 TEST(Squat, ReportsInfeasibleSharingWhenTheLoadIsHuge) {
     ModelDescription d = test::defaultModel();
     d.activity.range_given = true;
@@ -208,6 +209,11 @@ TEST(Squat, ReportsInfeasibleSharingWhenTheLoadIsHuge) {
     const ActivityResult r = squat.run(knee);
     std::printf("huge load: %s\n", r.ok ? "run completed" : r.failure.c_str());
     ASSERT_FALSE(r.table.rows().empty()) << r.failure;
+    EXPECT_FALSE(r.ok);
+    EXPECT_NE(r.failure.find("the knee lost its target flexion"), std::string::npos) << r.failure;
+    const auto flexion = r.table.column("flexion_deg"), target = r.table.column("target_flexion_deg");
+    EXPECT_GT(std::abs(flexion.back() - target.back()), 20.0);  // the last row shows the loss
+    for (std::size_t i = 0; i + 1 < flexion.size(); ++i) EXPECT_LE(std::abs(flexion[i] - target[i]), 20.0) << i;
     const auto feasible = r.table.column("sharing_feasible"), shortfall = r.table.column("sharing_shortfall_N");
     const auto command = r.table.column("quadriceps_command_N");
     EXPECT_EQ(feasible.front(), 1.0) << "the start (0 deg) is within the muscles' capacity";
