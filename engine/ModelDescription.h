@@ -197,7 +197,7 @@ struct FemoralWrapCylinder {
 
 // A Hill-type muscle crossing the knee, with OpenSim's parameters (Millard 2012 or Thelen 2003), its path in the
 // trochlea body frames and the wrap surfaces it uses. From the OpenSim importer or a model file's `muscles:`
-// section (type "HillMuscle"); forces/HillMuscle.h is its force element (the knee does not use it yet).
+// section (type "HillMuscle"); forces/HillMuscle.h is its force element (the squat drives it; knee/Squat.h).
 struct MuscleDescription {
     std::string name;
     std::string type;                     // e.g. "Millard2012EquilibriumMuscle"

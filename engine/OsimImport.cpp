@@ -526,8 +526,8 @@ private:
             useWraps(mu.name, mu.path.wrap_objects);
             m_.muscles.push_back(d);
         }
-        m_.import_summary.push_back(std::to_string(m_.muscles.size()) + " muscles cross the knee (imported, no force "
-                                    "element yet); " + std::to_string(other) + " do not (ignored); points on the "
+        m_.import_summary.push_back(std::to_string(m_.muscles.size()) + " muscles cross the knee (imported as Hill-type "
+                                    "muscles, which the squat drives); " + std::to_string(other) + " do not (ignored); points on the "
                                     "pelvis or foot are welded to the femur or tibia at the default pose");
     }
 
