@@ -1,6 +1,7 @@
 // A natural cubic spline through points (x_i, y_i), x strictly increasing (second derivative zero at both ends),
 // continued linearly with its end slopes beyond the points. Units: those of x and y. Used for tabulated functions
-// of flexion that an integrator evaluates (continuous first and second derivatives, unlike linear interpolation).
+// of flexion that an integrator evaluates (continuous first and second derivatives, unlike linear interpolation)
+// and for OpenSim's SimmSpline / NaturalCubicSpline functions (OsimFunction.h).
 #pragma once
 
 #include <vector>

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/NaturalCubicSpline.h"
 #include "engine/OsimXml.h"
 
 namespace trochlea {
@@ -17,7 +18,7 @@ struct OsimFunction {
     std::string type;                   // the XML element name
     std::vector<double> coefficients;   // Constant: {value}; Linear: {slope, intercept}; Polynomial: highest first
     std::vector<double> x, y;           // Spline: points, x strictly increasing
-    std::vector<double> m;              // Spline: second derivatives at the points (natural: zero at the ends)
+    NaturalCubicSpline spline;          // Spline: through (x, y), linear beyond the end points
     double scale = 1;                   // Multiplier
     std::shared_ptr<OsimFunction> inner;  // Multiplier
 
