@@ -92,40 +92,12 @@ float roundedDown(double x) {
     return f;
 }
 
-// The anchor slot for the pose X_TC of the current call: the one made earlier in this call, else a free or new
-// slot (at most one new anchor per call).
-int anchorFor(const Transform& X_TC, MeshRayCache& cache) {
-    if (cache.callAnchor >= 0) return cache.callAnchor;
+// A free anchor slot (no blocks use it), other than `exclude`, or a new one at the end; its pose set to X_A and its
+// successor cleared (the caller sets its motion terms).
+int claimAnchor(const Transform& X_A, MeshRayCache& cache, int exclude) {
     int slot = -1;
     for (int a = 0; a < static_cast<int>(cache.anchors.size()); ++a) {
-        if (cache.anchors[a].users == 0) {
-            slot = a;
-            break;
-        }
-    }
-    if (slot < 0) {
-        slot = static_cast<int>(cache.anchors.size());
-        cache.anchors.emplace_back();
-    }
-    MeshRayCache::Anchor& an = cache.anchors[slot];
-    an.X_TC = X_TC;
-    an.users = 0;
-    an.stamp = cache.calls;  // motion terms for this call: none
-    an.dR = SimTK::Mat33(0);
-    an.dp = Vec3(0);
-    an.dRnorm = 0;
-    an.allMoved = 0;
-    an.successorCall = -1;
-    an.successor = -1;
-    cache.callAnchor = slot;
-    return slot;
-}
-
-// A free or new anchor slot at pose X_A (its motion terms computed when first needed).
-int newAnchorAt(const Transform& X_A, MeshRayCache& cache) {
-    int slot = -1;
-    for (int a = 0; a < static_cast<int>(cache.anchors.size()); ++a) {
-        if (cache.anchors[a].users == 0 && a != cache.callAnchor) {
+        if (cache.anchors[a].users == 0 && a != exclude) {
             slot = a;
             break;
         }
@@ -137,9 +109,30 @@ int newAnchorAt(const Transform& X_A, MeshRayCache& cache) {
     MeshRayCache::Anchor& an = cache.anchors[slot];
     an.X_TC = X_A;
     an.users = 0;
-    an.stamp = -1;
     an.successorCall = -1;
     an.successor = -1;
+    return slot;
+}
+
+// The anchor slot for the pose X_TC of the current call: the one made earlier in this call, else a free or new
+// slot (at most one new anchor per call).
+int anchorFor(const Transform& X_TC, MeshRayCache& cache) {
+    if (cache.callAnchor >= 0) return cache.callAnchor;
+    const int slot = claimAnchor(X_TC, cache, -1);
+    MeshRayCache::Anchor& an = cache.anchors[slot];
+    an.stamp = cache.calls;  // motion terms for this call: none
+    an.dR = SimTK::Mat33(0);
+    an.dp = Vec3(0);
+    an.dRnorm = 0;
+    an.allMoved = 0;
+    cache.callAnchor = slot;
+    return slot;
+}
+
+// A free or new anchor slot at pose X_A (its motion terms computed when first needed).
+int newAnchorAt(const Transform& X_A, MeshRayCache& cache) {
+    const int slot = claimAnchor(X_A, cache, cache.callAnchor);
+    cache.anchors[slot].stamp = -1;
     return slot;
 }
 
