@@ -102,9 +102,16 @@ Vec3 QuadricepsForce::calcDirection_G(const SimTK::State& state) const {
 bool QuadricepsForce::isWrapping(const SimTK::State& state) const { return calcLineF(state).path.wraps; }
 
 double QuadricepsForce::calcPathLength(const SimTK::State& state) const {
-    if (load_.line == QuadricepsLoad::Line::FixedDirection) return 0;
     const LineF line = calcLineF(state);
+    if (load_.line == QuadricepsLoad::Line::FixedDirection) return -SimTK::dot(load_.direction_F, line.p_FI);
     return line.path.length > 0 ? line.path.length : (load_.p_F_origin - line.p_FI).norm();
+}
+
+double QuadricepsForce::calcLengtheningSpeed(const SimTK::State& state) const {
+    const LineF line = calcLineF(state);
+    const Vec3 v_FI = matter_.getMobilizedBody(patella_).findStationVelocityInAnotherBody(
+        state, load_.p_P_insertion, matter_.getMobilizedBody(femur_));
+    return -SimTK::dot(line.path.u_I, v_FI);
 }
 
 void QuadricepsForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,

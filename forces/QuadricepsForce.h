@@ -48,8 +48,13 @@ public:
     SimTK::Vec3 calcDirection_G(const SimTK::State& state) const;
     bool isWrapping(const SimTK::State& state) const;              // Position stage
     // Length of the tendon line from the insertion to the femoral point, over the cylinder when wrapping (m);
-    // 0 for FixedDirection. Position stage.
+    // for FixedDirection, minus the insertion's coordinate along the pull direction (a length up to a constant).
+    // Position stage. A constant magnitude F does work -F * (change of this length) on the patella.
     double calcPathLength(const SimTK::State& state) const;
+    // Rate of change of calcPathLength (m/s, > 0 lengthening): minus the insertion's velocity relative to the
+    // femur along the pull direction (for a path over a fixed cylinder the length's derivative with respect to its
+    // end point is its unit tangent there). Velocity stage.
+    double calcLengtheningSpeed(const SimTK::State& state) const;
     SimTK::Vec3 calcInsertion_G(const SimTK::State& state) const;  // Position stage, m
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,

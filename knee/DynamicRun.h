@@ -17,9 +17,10 @@
 //   extension, built-in knee, accuracy 1e-3: 4700 steps, 11,500 force evaluations (1e-2: 720 steps, 5000); PF
 //   force within 0.31 N (0.2 % of its 157 N peak), flexion within 0.009 deg and patellar tilt within 0.04 deg of
 //   full-order CPodes at 1e-5 (SemiExplicitEuler2 at 1e-3: 0.59 N, 0.0005 deg, 0.006 deg). The seated
-//   extension's default. On the DM knee it gains nothing: 14,400 steps and 30,700 force evaluations against
-//   SemiExplicitEuler2's 13,100 and 28,500, about the same time; there the kinks of the faceted contact forces,
-//   not the patella's stiffness, keep every method's steps near 0.5 ms.
+//   extension's default. DM knee, accuracy 1e-3: 5,300 steps and 11,400 force evaluations. (It once took
+//   14,700 and 30,800, and SemiExplicitEuler2 about the same, which was blamed on the faceted contact; two thirds
+//   of those steps fell in 0.25-2.25 s, where the seated-extension controller's rate feedback on the tibia fed a
+//   33 Hz oscillation: knee/SeatedExtension.h.)
 // - cpodes: the same BDF at its full order (5); rk-merson: explicit 4th/5th order.
 // Constraint tolerance 1e-6.
 #pragma once

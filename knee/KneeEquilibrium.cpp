@@ -198,7 +198,15 @@ StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEqui
                                                  double to, double step_rad, const std::function<bool()>& stop) {
     KneeEquilibriumSolver solver(knee, true);
     const int n = continuationSteps(to - from, step_rad);
-    std::vector<std::pair<double, double>> rows{{from, start.quadriceps_force_N}};
+    struct Row {
+        double flexion, force, length;
+        bool operator<(const Row& o) const { return flexion < o.flexion; }
+    };
+    const auto lengthNow = [&knee] {  // the knee is left at each solution (and called at start's)
+        knee.system().realize(knee.state(), SimTK::Stage::Position);
+        return knee.quadriceps().calcPathLength(knee.state());
+    };
+    std::vector<Row> rows{{from, start.quadriceps_force_N, lengthNow()}};
     StaticQuadricepsTable table;
     KneeEquilibriumReport prev = start, prev2;
     bool havePrev2 = false;
@@ -230,19 +238,20 @@ StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEqui
             char buf[300];
             std::snprintf(buf, sizeof buf, "the static quadriceps force at %.1f deg did not converge (%s); the "
                           "table stops at %.1f deg", SimTK::convertRadiansToDegrees(a), rep.eq.message.c_str(),
-                          SimTK::convertRadiansToDegrees(rows.back().first));
+                          SimTK::convertRadiansToDegrees(rows.back().flexion));
             table.stopped = buf;
             break;
         }
-        rows.emplace_back(a, rep.quadriceps_force_N);
+        rows.push_back({a, rep.quadriceps_force_N, lengthNow()});
         prev2 = prev;
         prev = rep;
         havePrev2 = true;
     }
     std::sort(rows.begin(), rows.end());
-    for (const auto& [a, f] : rows) {
-        table.flexion.push_back(a);
-        table.force.push_back(f);
+    for (const Row& r : rows) {
+        table.flexion.push_back(r.flexion);
+        table.force.push_back(r.force);
+        table.quadriceps_length.push_back(r.length);
     }
     return table;
 }

@@ -79,9 +79,9 @@ int continuationSteps(double span_rad, double step_rad);
 // secant through the last two solutions (from the last one at the first step, and again when the secant's solve
 // fails); flexion ascending (rad), force in N. The table stops
 // early where a solve fails (`stopped` says where and why) or when `stop` returns true. Leaves the knee's state at
-// the last solution.
+// the last solution; call it with the knee at start's solution. quadriceps_length: the quadriceps line's calcPathLength (m) in each solution.
 struct StaticQuadricepsTable {
-    std::vector<double> flexion, force;
+    std::vector<double> flexion, force, quadriceps_length;
     std::string stopped;  // empty when the whole range was solved
 };
 StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEquilibriumReport& start, double from,

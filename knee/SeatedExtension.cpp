@@ -58,39 +58,58 @@ double ExtensionProfile::rate(double t) const {
 
 namespace {
 
-// The tracking controller as the quadriceps' magnitude law.
+// The tracking controller as the quadriceps' magnitude law (the header gives the law).
 class TrackingQuadriceps : public QuadricepsMagnitudeLaw {
 public:
-    TrackingQuadriceps(const KneeModel& knee, ExtensionProfile profile, std::vector<double> grid,
-                       std::vector<double> staticForce)
-        : matter_(knee.matter()), tibia_(knee.tibiaIndex()), sign_(knee.tibiaFlexionSign()), profile_(profile),
-          grid_(std::move(grid)), static_(std::move(staticForce)) {}
+    TrackingQuadriceps(const KneeModel& knee, ExtensionProfile profile, const StaticQuadricepsTable& table)
+        : quadriceps_(knee.quadriceps()), matter_(knee.matter()), tibia_(knee.tibiaIndex()),
+          sign_(knee.tibiaFlexionSign()), profile_(profile), grid_(table.flexion), static_(table.force),
+          leverArm_(leverArms(table)) {}
+
+    // The lever arms r = dL/d(flexion) at the grid's angles (m/rad; central differences, one-sided at the ends);
+    // empty when the table has fewer than two rows or the line does not lengthen with flexion everywhere.
+    static std::vector<double> leverArms(const StaticQuadricepsTable& t) {
+        const std::size_t n = t.flexion.size();
+        std::vector<double> r;
+        if (n < 2 || t.quadriceps_length.size() != n) return r;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? i : i + 1;
+            r.push_back((t.quadriceps_length[b] - t.quadriceps_length[a]) / (t.flexion[b] - t.flexion[a]));
+            if (!(r.back() > 0)) return {};
+        }
+        return r;
+    }
+    bool hasRateTerm() const { return !leverArm_.empty(); }
 
     double calcMagnitude(const SimTK::State& s) const override {
-        const auto& tibia = matter_.getMobilizedBody(tibia_);
-        const double flexion = sign_ * tibia.getOneQ(s, 0), rate = sign_ * tibia.getOneU(s, 0);
-        const double t = s.getTime();
-        const double f = staticForceAt(profile_.flexion(t)) +
-                         SeatedExtension::kProportionalGain_N_per_rad * (flexion - profile_.flexion(t)) +
-                         SeatedExtension::kDerivativeGain_Ns_per_rad * (rate - profile_.rate(t));
+        const double flexion = sign_ * matter_.getMobilizedBody(tibia_).getOneQ(s, 0);
+        const double t = s.getTime(), target = profile_.flexion(t);
+        double f = interpolate(static_, target) + SeatedExtension::kProportionalGain_N_per_rad * (flexion - target);
+        if (hasRateTerm()) {
+            const double r = interpolate(leverArm_, target);
+            f += SeatedExtension::kDerivativeGain_Ns_per_rad / r *
+                 (quadriceps_.calcLengtheningSpeed(s) - r * profile_.rate(t));
+        }
         return std::max(0.0, f);
     }
 
-    double staticForceAt(double flexion) const {  // grid_ ascending
-        if (flexion <= grid_.front()) return static_.front();
-        if (flexion >= grid_.back()) return static_.back();
+private:
+    // Linear interpolation of values on grid_ (ascending), constant beyond its ends.
+    double interpolate(const std::vector<double>& values, double flexion) const {
+        if (flexion <= grid_.front()) return values.front();
+        if (flexion >= grid_.back()) return values.back();
         const auto it = std::upper_bound(grid_.begin(), grid_.end(), flexion);
         const std::size_t i = static_cast<std::size_t>(it - grid_.begin());
         const double w = (flexion - grid_[i - 1]) / (grid_[i] - grid_[i - 1]);
-        return (1 - w) * static_[i - 1] + w * static_[i];
+        return (1 - w) * values[i - 1] + w * values[i];
     }
 
-private:
+    const QuadricepsForce& quadriceps_;
     const SimTK::SimbodyMatterSubsystem& matter_;
     SimTK::MobilizedBodyIndex tibia_;
     double sign_;
     ExtensionProfile profile_;
-    std::vector<double> grid_, static_;
+    std::vector<double> grid_, static_, leverArm_;
 };
 
 }  // namespace
@@ -125,7 +144,7 @@ ActivityResult SeatedExtension::run(KneeModel& knee) {
     std::snprintf(buf, sizeof buf, "seated extension %.1f -> %.1f -> %.1f deg at %.1f deg/s (cosine speed ramps of "
                   "%.2f s at each end); femur horizontal, "
                   "gravity %.3f m/s^2 along -X of the femur; quadriceps tracking controller Kp %.0f N/rad, Kd %.0f "
-                  "N s/rad on the static force; integrator %s, accuracy %.0e",
+                  "N s/rad (rate through the tendon) on the static force; integrator %s, accuracy %.0e",
                   units::toDeg(profile_.from), units::toDeg(profile_.to), units::toDeg(profile_.from),
                   units::toDeg(profile_.speed), profile_.ramp, g, kProportionalGain_N_per_rad, kDerivativeGain_Ns_per_rad,
                   settings_.integrator.c_str(), settings_.accuracy);
@@ -161,10 +180,12 @@ ActivityResult SeatedExtension::run(KneeModel& knee) {
     }
     const SimTK::State startState = knee.state();
     if (!table.stopped.empty()) result.table.addComment("controller: " + table.stopped);
-    const std::vector<double>& grid = table.flexion;
-    const std::vector<double>& force = table.force;
     knee.setState(startState);
-    knee.setQuadricepsLaw(std::make_shared<TrackingQuadriceps>(knee, profile_, grid, force));
+    const auto law = std::make_shared<TrackingQuadriceps>(knee, profile_, table);
+    if (!law->hasRateTerm())
+        result.table.addComment("controller: no rate term (the static table has fewer than two rows, or the "
+                                "quadriceps line does not lengthen with flexion everywhere on it)");
+    knee.setQuadricepsLaw(law);
     DynamicRunSettings settings = settings_;
     settings.time_limit_passed = [this] { return deadlinePassed(); };
     integrateAndRecord(knee, recorder, settings, start.eq, result);

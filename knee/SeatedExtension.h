@@ -1,9 +1,16 @@
 // Seated knee extension (Michaud et al.; DESIGN.md section 7): the femur fixed horizontally (anterior up, so gravity
 // is -X of the femur frame), the tibia-foot hanging under gravity, the tibia and patella free (12 DOF), and the
 // quadriceps force driven by a tracking controller so that flexion follows `from` -> `to` -> `from` at constant
-// speed. Controller: F = F_static(target) + Kp (flexion - target) + Kd (flexion rate - target rate), clamped at 0,
-// where F_static is the quadriceps force that holds each flexion in static equilibrium (solved beforehand on a
-// 1 deg grid by continuation from `to` up to `from`, linearly interpolated). Starts from the static equilibrium at `from`. Angles rad, speed rad/s.
+// speed. Controller, clamped at 0:
+//   F = F_static(target) + Kp (flexion - target) + (Kd / r(target)) (dL/dt - r(target) target rate),
+// where F_static is the quadriceps force that holds each flexion in static equilibrium and L the quadriceps line's
+// length in that equilibrium (both solved beforehand on a 1 deg grid by continuation from `to` up to `from`,
+// linearly interpolated), r = dL/d(flexion) along it (m/rad) and dL/dt the line's own lengthening speed. The rate
+// term is the flexion-rate error measured through the tendon (dL/dt / r is the flexion rate when only flexion
+// moves): the rate feedback acts where the force acts (collocated), so it can only remove energy. Measured on the
+// tibia's angular velocity instead, the same Kd fed a 33 Hz oscillation of the tibia and patella on their contacts
+// (DM knee, 80 -> 72 deg onwards: PF 35-160 N, 14,683 integrator steps). Starts from the static equilibrium at
+// `from`. Angles rad, speed rad/s.
 #pragma once
 
 #include "knee/Activity.h"

@@ -234,6 +234,41 @@ TEST(QuadricepsForce, FixedDirectionRotatesWithTheFemurAndHasNoReaction) {
     EXPECT_EQ(rig.bodyForce(rig.femur)[1].norm(), 0.0);
 }
 
+// The lengthening speed is the time derivative of the path length (straight, wrapped, fixed direction), with
+// both bodies moving: against a central difference of calcPathLength along the state's qdot.
+TEST(QuadricepsForce, LengtheningSpeedIsTheRateOfThePathLength) {
+    QuadricepsLoad fixed = towardPoint(Vec3(0.008, 0.021, 0.0), Vec3(0.02, 0.25, 0.0));
+    fixed.line = QuadricepsLoad::Line::FixedDirection;
+    fixed.direction_F = Vec3(0.1, 1.0, 0.05);
+    const QuadricepsLoad loads[] = {
+        towardPoint(Vec3(0.008, 0.021, 0.0), Vec3(0.02, 0.25, 0.0)),
+        withWrap(towardPoint(Vec3(0, -0.05, 0), Vec3(0.01, 0.25, 0)), Vec3(0), Vec3(0, 0, 1), 0.03),
+        fixed};
+    for (int k = 0; k < 3; ++k) {
+        const Transform X_GF(Rotation(0.1, XAxis), Vec3(0.001, 0.002, -0.001));
+        const Transform X_GP = k == 1 ? X_GF * Transform(Rotation(0.05, ZAxis), Vec3(0.002, 0.0, 0.001))
+                                      : Transform(Rotation(-0.3, ZAxis), Vec3(0.045, 0.0, 0.004));
+        QuadricepsRig rig(loads[k], false, X_GF, X_GP);
+        State& s = rig.state;
+        for (int i = 0; i < s.getNU(); ++i) s.updU()[i] = 0.05 * std::sin(1.0 + 1.7 * i);  // rad/s and m/s
+        rig.system.realize(s, Stage::Velocity);
+        if (k == 1) {
+            ASSERT_TRUE(rig.quad->isWrapping(s));
+        }
+        const double speed = rig.quad->calcLengtheningSpeed(s);
+        const Vector q0 = s.getQ(), qdot = s.getQDot();
+        const double h = 1e-6;
+        State sp = s, sm = s;
+        sp.updQ() = q0 + h * qdot;
+        sm.updQ() = q0 - h * qdot;
+        rig.system.realize(sp, Stage::Position);
+        rig.system.realize(sm, Stage::Position);
+        const double fd = (rig.quad->calcPathLength(sp) - rig.quad->calcPathLength(sm)) / (2 * h);
+        EXPECT_GT(std::abs(speed), 1e-3) << k;  // the motion does change the length
+        EXPECT_NEAR(speed, fd, 1e-8) << "load " << k;
+    }
+}
+
 TEST(QuadricepsForce, RejectsBadLoads) {
     MultibodySystem system;
     SimbodyMatterSubsystem matter(system);

@@ -70,9 +70,16 @@ TEST(DmFreeTibia, SeatedExtensionRunsEndToEnd) {
     double worst = 0;
     for (std::size_t i = 0; i < time.size(); ++i)
         worst = std::max(worst, std::abs(flex[i] - units::toDeg(p.flexion(time[i]))));
-    EXPECT_LT(worst, 1.5) << "largest tracking error " << worst << " deg";  // measured 0.58 deg
+    EXPECT_LT(worst, 1.5) << "largest tracking error " << worst << " deg";  // measured 0.66 deg
     const auto pf = r.table.column("pf_contact_total_N");
     EXPECT_GT(*std::min_element(pf.begin(), pf.end()), 0.0);  // never lost
+    // A slow (20 deg/s) extension is nearly quasi-static: from one 0.01 s sample to the next the PF force moves
+    // by about its static slope, 1-2 N. The 99th percentile of those changes stays below 5 N; with the
+    // controller's rate feedback on the tibia's angular velocity a 33 Hz oscillation (PF 35-160 N) made it 86 N.
+    std::vector<double> change;
+    for (std::size_t i = 1; i < pf.size(); ++i) change.push_back(std::abs(pf[i] - pf[i - 1]));
+    std::sort(change.begin(), change.end());
+    EXPECT_LT(change[change.size() * 99 / 100], 5.0) << "PF force oscillates between samples";
 }
 
 }  // namespace
