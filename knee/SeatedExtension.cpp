@@ -1,6 +1,7 @@
 #include "knee/SeatedExtension.h"
 
 #include "engine/Error.h"
+#include "engine/NaturalCubicSpline.h"
 #include "engine/Units.h"
 #include "knee/KneeEquilibrium.h"
 
@@ -63,30 +64,26 @@ class TrackingQuadriceps : public QuadricepsMagnitudeLaw {
 public:
     TrackingQuadriceps(const KneeModel& knee, ExtensionProfile profile, const StaticQuadricepsTable& table)
         : quadriceps_(knee.quadriceps()), matter_(knee.matter()), tibia_(knee.tibiaIndex()),
-          sign_(knee.tibiaFlexionSign()), profile_(profile), grid_(table.flexion), static_(table.force),
-          leverArm_(leverArms(table)) {}
-
-    // The lever arms r = dL/d(flexion) at the grid's angles (m/rad; central differences, one-sided at the ends);
-    // empty when the table has fewer than two rows or the line does not lengthen with flexion everywhere.
-    static std::vector<double> leverArms(const StaticQuadricepsTable& t) {
-        const std::size_t n = t.flexion.size();
-        std::vector<double> r;
-        if (n < 2 || t.quadriceps_length.size() != n) return r;
-        for (std::size_t i = 0; i < n; ++i) {
-            const std::size_t a = i == 0 ? 0 : i - 1, b = i + 1 == n ? i : i + 1;
-            r.push_back((t.quadriceps_length[b] - t.quadriceps_length[a]) / (t.flexion[b] - t.flexion[a]));
-            if (!(r.back() > 0)) return {};
+          sign_(knee.tibiaFlexionSign()), profile_(profile), static_(table.flexion, table.force) {
+        // The rate term needs the line to lengthen with flexion: r = dL/d(flexion) > 0 at every grid angle and
+        // between them (checked at the grid's angles and its interval midpoints).
+        if (table.flexion.size() < 2) return;
+        NaturalCubicSpline length(table.flexion, table.quadriceps_length);
+        for (std::size_t i = 0; i < table.flexion.size(); ++i) {
+            const double a = table.flexion[i];
+            const double mid = i + 1 < table.flexion.size() ? 0.5 * (a + table.flexion[i + 1]) : a;
+            if (!(length.slopeAt(a) > 0 && length.slopeAt(mid) > 0)) return;
         }
-        return r;
+        length_ = std::move(length);
     }
-    bool hasRateTerm() const { return !leverArm_.empty(); }
+    bool hasRateTerm() const { return !length_.empty(); }
 
     double calcMagnitude(const SimTK::State& s) const override {
         const double flexion = sign_ * matter_.getMobilizedBody(tibia_).getOneQ(s, 0);
         const double t = s.getTime(), target = profile_.flexion(t);
-        double f = interpolate(static_, target) + SeatedExtension::kProportionalGain_N_per_rad * (flexion - target);
+        double f = static_.valueAt(target) + SeatedExtension::kProportionalGain_N_per_rad * (flexion - target);
         if (hasRateTerm()) {
-            const double r = interpolate(leverArm_, target);
+            const double r = length_.slopeAt(target);
             f += SeatedExtension::kDerivativeGain_Ns_per_rad / r *
                  (quadriceps_.calcLengtheningSpeed(s) - r * profile_.rate(t));
         }
@@ -94,22 +91,12 @@ public:
     }
 
 private:
-    // Linear interpolation of values on grid_ (ascending), constant beyond its ends.
-    double interpolate(const std::vector<double>& values, double flexion) const {
-        if (flexion <= grid_.front()) return values.front();
-        if (flexion >= grid_.back()) return values.back();
-        const auto it = std::upper_bound(grid_.begin(), grid_.end(), flexion);
-        const std::size_t i = static_cast<std::size_t>(it - grid_.begin());
-        const double w = (flexion - grid_[i - 1]) / (grid_[i] - grid_[i - 1]);
-        return (1 - w) * values[i - 1] + w * values[i];
-    }
-
     const QuadricepsForce& quadriceps_;
     const SimTK::SimbodyMatterSubsystem& matter_;
     SimTK::MobilizedBodyIndex tibia_;
     double sign_;
     ExtensionProfile profile_;
-    std::vector<double> grid_, static_, leverArm_;
+    NaturalCubicSpline static_, length_;  // N and m against flexion (rad); length_ empty: no rate term
 };
 
 }  // namespace

@@ -4,8 +4,8 @@
 // speed. Controller, clamped at 0:
 //   F = F_static(target) + Kp (flexion - target) + (Kd / r(target)) (dL/dt - r(target) target rate),
 // where F_static is the quadriceps force that holds each flexion in static equilibrium and L the quadriceps line's
-// length in that equilibrium (both solved beforehand on a 1 deg grid by continuation from `to` up to `from`,
-// linearly interpolated), r = dL/d(flexion) along it (m/rad) and dL/dt the line's own lengthening speed. The rate
+// length in that equilibrium (both solved beforehand on a 2 deg grid by continuation from `to` up to `from`,
+// joined by natural cubic splines), r = dL/d(flexion) along it (m/rad) and dL/dt the line's own lengthening speed. The rate
 // term is the flexion-rate error measured through the tendon (dL/dt / r is the flexion rate when only flexion
 // moves): the rate feedback acts where the force acts (collocated), so it can only remove energy. Measured on the
 // tibia's angular velocity instead, the same Kd fed a 33 Hz oscillation of the tibia and patella on their contacts
@@ -41,7 +41,7 @@ public:
 
     static constexpr double kProportionalGain_N_per_rad = 1000;
     static constexpr double kDerivativeGain_Ns_per_rad = 20;
-    static constexpr double kTableStepDeg = 1;  // grid of the static quadriceps force
+    static constexpr double kTableStepDeg = 2;  // grid of the static quadriceps force and line length
     // Used unless the model file names one: implicit, so the patella's stiff mode does not limit the steps
     // (knee/DynamicRun.h has the measurements).
     static constexpr const char* kDefaultIntegrator = "bdf2";

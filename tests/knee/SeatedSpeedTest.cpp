@@ -3,6 +3,7 @@
 // table, now solved by continuation upward from the turning point, against the same table solved downward.
 #include "KneeTestModels.h"
 
+#include "engine/NaturalCubicSpline.h"
 #include "engine/Units.h"
 #include "knee/KneeEquilibrium.h"
 #include "knee/KneeModel.h"
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace trochlea;
 
@@ -98,3 +100,41 @@ TEST(SeatedExtensionTable, ContinuationStepsDoNotRoundAWholeSpanUp) {
 }
 
 }  // namespace
+
+// The controller's feedforward and lever arm come from natural cubic splines through the table on its
+// kTableStepDeg grid. Against the table solved at every degree of 10-80 deg: the spline's force stays within
+// 1 N or 1 % of the static force at the angles between its points, and its slope of the line length (the lever
+// arm dL/dflexion) within 2 % of the central difference of the 1 deg lengths.
+TEST(SeatedExtensionTable, SplineOnTheCoarseGridReproducesTheFineTable) {
+    ModelDescription d = test::defaultModel();
+    KneeModel knee(d);
+    knee.setGravity(SimTK::Vec3(-d.gravity_F.norm(), 0, 0));
+    const double lo = units::deg(10), hi = units::deg(80);
+    const KneeEquilibriumReport start = solveKneeEquilibriumAt(knee, lo, true);
+    ASSERT_TRUE(start.eq.converged) << start.eq.message;
+    const StaticQuadricepsTable coarse =
+        solveStaticQuadricepsTable(knee, start, lo, hi, units::deg(SeatedExtension::kTableStepDeg));
+    ASSERT_TRUE(coarse.stopped.empty()) << coarse.stopped;
+    const KneeEquilibriumReport again = solveKneeEquilibriumAt(knee, lo, true);
+    ASSERT_TRUE(again.eq.converged) << again.eq.message;
+    const StaticQuadricepsTable fine = solveStaticQuadricepsTable(knee, again, lo, hi, units::deg(1));
+    ASSERT_TRUE(fine.stopped.empty()) << fine.stopped;
+    ASSERT_EQ(fine.flexion.size(), 71u);
+    ASSERT_LT(coarse.flexion.size(), fine.flexion.size());
+    const NaturalCubicSpline force(coarse.flexion, coarse.force), length(coarse.flexion, coarse.quadriceps_length);
+    double worstForce = 0, worstLever = 0;
+    for (std::size_t i = 1; i + 1 < fine.flexion.size(); ++i) {
+        const double a = fine.flexion[i];
+        const double e = std::abs(force.valueAt(a) - fine.force[i]);
+        EXPECT_LT(e, std::max(1.0, 0.01 * fine.force[i])) << "force at " << units::toDeg(a) << " deg";
+        worstForce = std::max(worstForce, e);
+        const double lever = (fine.quadriceps_length[i + 1] - fine.quadriceps_length[i - 1]) /
+                             (fine.flexion[i + 1] - fine.flexion[i - 1]);
+        ASSERT_GT(lever, 0.0);  // the line lengthens with flexion
+        const double el = std::abs(length.slopeAt(a) - lever) / lever;
+        EXPECT_LT(el, 0.02) << "lever arm at " << units::toDeg(a) << " deg";
+        worstLever = std::max(worstLever, el);
+    }
+    std::printf("[ spline   ] worst force error %.3f N, worst lever-arm error %.2f %%\n", worstForce,
+                100 * worstLever);
+}
