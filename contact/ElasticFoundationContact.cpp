@@ -100,7 +100,9 @@ void evaluateElasticFoundation(const MeshScene& casting, const MeshScene& target
         EfTriangleContact t;
         t.triangle = o.casting_triangle;
         t.depth = o.depth;
-        t.pressure = opt.linear ? linearFoundationPressure(K, h, o.depth) : nonlinearFoundationPressure(K, h, o.depth);
+        t.weight = opt.free_edge_taper ? target.freeEdgeWeight(o.target_triangle, o.hit_point_T) : 1.0;
+        t.pressure = t.weight * (opt.linear ? linearFoundationPressure(K, h, o.depth)
+                                            : nonlinearFoundationPressure(K, h, o.depth));
         const bool ordered = o.casting_position >= 0;  // sequential access when the query gave the position
         t.area = ordered ? cd.areaOrdered[o.casting_position] : cd.area[t.triangle];
         const Vec3& c_C = ordered ? cd.centreOrdered_M[o.casting_position] : cd.centre_M[t.triangle];
@@ -108,8 +110,9 @@ void evaluateElasticFoundation(const MeshScene& casting, const MeshScene& target
         t.normal = map_AC.rotate(ordered ? cd.normalOrdered_M[o.casting_position] : cd.normal_M[t.triangle]);
         const double z = SimTK::dot(zRow_FC, c_C) + z0;
         t.lateral = opt.lateral_is_plus_z ? z > 0 : z < 0;
-        energy += t.area * (opt.linear ? linearFoundationEnergyDensity(K, h, o.depth)
-                                       : nonlinearFoundationEnergyDensity(K, h, o.depth));
+        energy += t.area * t.weight *
+                  (opt.linear ? linearFoundationEnergyDensity(K, h, o.depth)
+                              : nonlinearFoundationEnergyDensity(K, h, o.depth));
         out.pressure[t.triangle] = t.pressure;
         sums[t.lateral ? 1 : 0].add(t);
         out.triangles.push_back(t);

@@ -31,6 +31,12 @@ struct ElasticFoundationOptions {
     // P (1 + 1.5 c_H dd/dt), not below zero, dd/dt the rate of its depth. 0: purely elastic (results and energy
     // here are always the elastic part).
     double hunt_crossley_damping = 0;
+    // Free-edge taper: each ray's pressure and energy density are multiplied by the target's free-edge weight at
+    // the hit point (MeshScene::freeEdgeWeight: 1 on triangles without a free-boundary vertex, falling linearly to
+    // 0 at the target's free edges over its last ring of triangles). The load then goes to zero continuously as a
+    // ray slides off the target's free edge instead of dropping by A P at once; no effect on closed targets or
+    // away from the edges; converges to the untapered result as the target mesh is refined. false: untapered.
+    bool free_edge_taper = true;
     double cache_margin = 3e-4;      // m, CachedExact only: list rebuild margin (no effect on results)
     double far_margin = 2e-3;        // m, CachedExact only: far-block margin (no effect on results)
 };
@@ -39,7 +45,8 @@ struct ElasticFoundationOptions {
 struct EfTriangleContact {
     int triangle = -1;        // casting triangle index
     double depth = 0;         // m
-    double pressure = 0;      // Pa
+    double pressure = 0;      // Pa, the law's pressure at `depth` times `weight`
+    double weight = 1;        // the target's free-edge weight at the hit point (1 without the taper)
     double area = 0;          // m^2
     SimTK::Vec3 centre{0};    // casting triangle centre, where its force acts
     SimTK::Vec3 normal{0};    // casting triangle unit normal; the force on the casting body is -normal area pressure
@@ -60,7 +67,7 @@ struct EfContactResult {
     std::vector<EfTriangleContact> triangles;  // in the query's deterministic order
     std::vector<double> pressure;              // per casting triangle (Pa), 0 out of contact
     EfCompartment total, medial, lateral;      // total = medial + lateral
-    double energy = 0;                         // J, sum of area * energy density
+    double energy = 0;                         // J, sum of area * weight * energy density
     int rays = 0;                              // casting triangles that passed the cull
 };
 

@@ -40,7 +40,7 @@ public:
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;
-    // Sum of area * energy density over the casting triangles. The ray-cast field is conservative only up to the
+    // Sum of area * free-edge weight * energy density over the casting triangles. The ray-cast field is conservative only up to the
     // mesh discretization (triangles enter and leave contact, rays follow the casting normals).
     SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
     // Without damping the force depends on positions only (Simbody may cache it).

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace trochlea {
 
@@ -89,6 +90,7 @@ MeshScene::MeshScene(TriangleMesh mesh, const MeshSceneOptions& options) : mesh_
         T.area = 0.5 * len;
     }
     weldAndConnect();
+    findBoundary();
     fitCurvatures(options);
     buildEmbree();
 }
@@ -179,6 +181,58 @@ void MeshScene::weldAndConnect() {
         triNbr_.insert(triNbr_.end(), scratch.begin(), scratch.end());
     }
     triNbrStart_[nt] = static_cast<int>(triNbr_.size());
+}
+
+void MeshScene::findBoundary() {
+    // Undirected welded edges of the triangles with three distinct welded vertices, sorted: an edge that occurs
+    // once is a free edge, and its two ends are boundary vertices.
+    const int nt = triangleCount();
+    std::vector<std::pair<int, int>> edges;
+    edges.reserve(3 * static_cast<std::size_t>(nt));
+    for (int t = 0; t < nt; ++t) {
+        const auto& w = weldedTri_[t];
+        if (w[0] == w[1] || w[1] == w[2] || w[2] == w[0]) continue;
+        for (int k = 0; k < 3; ++k) {
+            const int a = w[k], b = w[(k + 1) % 3];
+            edges.emplace_back(std::min(a, b), std::max(a, b));
+        }
+    }
+    std::sort(edges.begin(), edges.end());
+    boundaryVertex_.assign(weldedPos_.size(), 0);
+    for (std::size_t i = 0; i < edges.size();) {
+        std::size_t j = i + 1;
+        while (j < edges.size() && edges[j] == edges[i]) ++j;
+        if (j - i == 1) {
+            boundaryVertex_[edges[i].first] = 1;
+            boundaryVertex_[edges[i].second] = 1;
+        }
+        i = j;
+    }
+    boundaryVertexCount_ = static_cast<int>(std::count(boundaryVertex_.begin(), boundaryVertex_.end(), 1));
+    boundaryMask_.assign(nt, 0);
+    for (int t = 0; t < nt; ++t) {
+        unsigned m = 0;
+        for (int k = 0; k < 3; ++k) m |= boundaryVertex_[weldedTri_[t][k]] ? (1u << k) : 0u;
+        boundaryMask_[t] = static_cast<unsigned char>(m);
+    }
+}
+
+double MeshScene::partialEdgeWeight(int t, const Vec3& p, unsigned mask) const {
+    // Barycentric coordinates of p's projection onto the plane of (a, b, c) (Ericson, Real-Time Collision
+    // Detection, 3.4): lambda_b, lambda_c from the normal equations of p - a = lambda_b (b - a) + lambda_c (c - a).
+    const Triangle& T = tri_[t];
+    const Vec3 e0 = T.b - T.a, e1 = T.c - T.a, q = p - T.a;
+    const double d00 = SimTK::dot(e0, e0), d01 = SimTK::dot(e0, e1), d11 = SimTK::dot(e1, e1);
+    const double d20 = SimTK::dot(q, e0), d21 = SimTK::dot(q, e1);
+    const double det = d00 * d11 - d01 * d01;
+    if (!(det > 0)) return 0.0;  // degenerate: never hit by a ray (zero normal), weight it as boundary
+    const double lb = (d11 * d20 - d01 * d21) / det, lc = (d00 * d21 - d01 * d20) / det;
+    const double lambda[3] = {1.0 - lb - lc, lb, lc};
+    double w = 0;
+    for (int k = 0; k < 3; ++k) {
+        if (!(mask & (1u << k))) w += lambda[k];
+    }
+    return std::clamp(w, 0.0, 1.0);
 }
 
 std::vector<int> MeshScene::neighbours(int t) const {

@@ -57,6 +57,22 @@ public:
     const int* neighboursBegin(int t) const { return triNbr_.data() + triNbrStart_[t]; }
     const int* neighboursEnd(int t) const { return triNbr_.data() + triNbrStart_[t + 1]; }
 
+    // Free boundary: a welded vertex is on it when it ends an edge used by exactly one triangle (a closed mesh has
+    // none). boundaryMask(t) has bit k set when vertex k of triangle t is on it.
+    bool isBoundaryVertex(int v) const { return boundaryVertex_[v] != 0; }
+    int boundaryVertexCount() const { return boundaryVertexCount_; }
+    unsigned boundaryMask(int t) const { return boundaryMask_[t]; }
+    // The free-edge weight at point p_M of triangle t (mesh frame, m): sum_k lambda_k w_k over the barycentric
+    // coordinates lambda of p_M projected onto the triangle's plane, w_k = 0 for a vertex on the free boundary and
+    // 1 otherwise, clamped to [0, 1]. Continuous over the welded surface, 0 on its free boundary, 1 on every
+    // triangle that has no boundary vertex (and everywhere on a closed mesh). Dimensionless.
+    double freeEdgeWeight(int t, const SimTK::Vec3& p_M) const {
+        const unsigned mask = boundaryMask_[t];
+        if (mask == 0) return 1.0;
+        if (mask == 7) return 0.0;
+        return partialEdgeWeight(t, p_M, mask);
+    }
+
     // Curvature data at welded vertex v: the unit normal of the fitted quadric and the shape operator (3x3
     // symmetric, mesh frame, tangent to the surface: S n = 0), whose eigenvalues in the tangent plane are the
     // principal curvatures (+ convex).
@@ -73,6 +89,8 @@ public:
 
 private:
     void weldAndConnect();
+    void findBoundary();
+    double partialEdgeWeight(int t, const SimTK::Vec3& p_M, unsigned mask) const;
     void fitCurvatures(const MeshSceneOptions& options);
     void buildEmbree();
 
@@ -82,6 +100,9 @@ private:
     std::vector<SimTK::Vec3> weldedPos_;
     std::vector<int> vtStart_, vtTri_;      // welded vertex -> incident triangles (CSR)
     std::vector<int> triNbrStart_, triNbr_;  // triangle -> triangles sharing a vertex (CSR)
+    std::vector<unsigned char> boundaryVertex_;  // per welded vertex
+    std::vector<unsigned char> boundaryMask_;    // per triangle, bits of its boundary vertices
+    int boundaryVertexCount_ = 0;
     std::vector<SimTK::Vec3> vertexNormal_;
     std::vector<SimTK::SymMat33> vertexShape_;
     SimTK::Vec3 lo_{0}, hi_{0};

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -150,6 +151,39 @@ TEST(ElasticFoundationForce, RepeatedPosesGiveTheColdResult) {
     EXPECT_FALSE(same(seen[0], seen[1]));  // damping: the velocity-only change changes the force
     EXPECT_FALSE(same(seen[1], seen[2]));
     EXPECT_TRUE(same(seen[3], seen[4]));
+}
+
+// Hunt-Crossley damping carries the free-edge weight: a flat plate (10 x 10 mm) pressed 0.2 mm into a target plate
+// [-20, 20]^2 mm (1 mm cells) and moving into it at 2 cm/s gets F = (1 + 1.5 c_H dd/dt) sum_i A_i w_i K d/h, with
+// w_i = clamp((20 mm - x_i)/1 mm, 0, 1) at its ray centres x_i, both clear of the target's free edge at x = 20 mm
+// and with part of it over the last ring of triangles.
+TEST(ElasticFoundationForce, DampingCarriesTheFreeEdgeWeight) {
+    auto casting = std::make_shared<const MeshScene>(test::flatGrid(0.005, 10));
+    auto target = std::make_shared<const MeshScene>(test::flatGrid(0.02, 40));
+    ElasticFoundationOptions o;
+    o.hunt_crossley_damping = 20;
+    const double d = 2e-4, vIn = 0.02, K = foundationModulus(o.E, o.nu), h = 0.01;
+    Rig rig(target, Transform(), casting, Transform(), o);
+    for (double sx : {0.0, 0.0151, 0.0187}) {
+        const Transform X_TC(Rotation(SimTK::Pi, SimTK::XAxis), Vec3(sx, 0, -d));
+        double weighted = 0;  // sum_i A_i w_i
+        for (int t = 0; t < casting->triangleCount(); ++t) {
+            const MeshScene::Triangle& T = casting->triangle(t);
+            const double x = (X_TC * ((T.a + T.b + T.c) / 3.0))[0];
+            weighted += T.area * std::clamp((0.02 - x) / 0.001, 0.0, 1.0);
+        }
+        SimTK::State s = rig.system.getDefaultState();
+        rig.body.setQToFitTransform(s, X_TC);
+        rig.body.setUToFitLinearVelocity(s, Vec3(0, 0, -vIn));  // deeper into the target (normal -z)
+        rig.system.realize(s, SimTK::Stage::Velocity);
+        SimTK::Vector_<SpatialVec> bf(rig.matter.getNumBodies());
+        bf.setToZero();
+        SimTK::Vector_<Vec3> pf;
+        SimTK::Vector mf(rig.matter.getNumMobilities());
+        rig.contact->calcForce(s, bf, pf, mf);
+        const double expected = (1 + 1.5 * o.hunt_crossley_damping * vIn) * weighted * K * d / h;
+        EXPECT_NEAR(bf[rig.body.getMobilizedBodyIndex()][1][2], expected, 1e-10 * expected) << "x " << sx;
+    }
 }
 
 // Energy and force agree: -dE/dz along the plate normal matches the normal force (central difference, 0.5 um:

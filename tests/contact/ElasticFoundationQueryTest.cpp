@@ -56,7 +56,8 @@ Transform spherePose(double x0, double y0, double d) {
 // facing +z at z = 0 (0.71 mm cells): the overlap [-4, 10] x [-6, 10] mm is bounded by casting grid lines, so
 // every casting triangle is wholly in or out and the area is exact; P = K d/h (linear) or -K ln(1 - d/h)
 // (nonlinear) everywhere, F = P A, energy A times the closed-form energy density. Both ray methods; Embree with
-// every packet width.
+// every packet width. The overlap ends at the target's free edges, so the free-edge taper (tested in
+// FreeEdgeTaperTest.cpp) is off here: this checks the untapered law and the exact area.
 TEST(ElasticFoundationQuery, FlatPlateOnPlateUniformPressureExactAreaAndCentroid) {
     const MeshScene casting(test::flatGrid(0.01, 20));
     const MeshScene target(test::transformed(test::flatGrid(0.01, 28), Transform(Vec3(0.006, 0.004, 0))));
@@ -73,6 +74,7 @@ TEST(ElasticFoundationQuery, FlatPlateOnPlateUniformPressureExactAreaAndCentroid
             ElasticFoundationOptions o = options(linear, h);
             o.overlap_method = v.method;
             o.packet_width = v.width;
+            o.free_edge_taper = false;
             MeshOverlapWorkspace ws;
             EfContactResult r;
             evaluateElasticFoundation(casting, target, X_TC, Transform(), o, ws, r);
@@ -180,7 +182,8 @@ TEST(ElasticFoundationQuery, InvariantUnderCommonRigidMotion) {
 }
 
 // (d) A stepped target: z = 0 under x < 0 and z = 0.5 mm under x > 0; the casting plate at z = -0.2 mm overlaps
-// them by 0.2 and 0.7 mm. The proximity window keeps one step, the other or none.
+// them by 0.2 and 0.7 mm. The proximity window keeps one step, the other or none. The casting plate covers both
+// steps' free edges, so the free-edge taper is off here (this checks the window, not the taper).
 TEST(ElasticFoundationQuery, ProximityWindowExcludesTriangles) {
     const MeshScene casting(test::flatGrid(0.005, 10));
     const TriangleMesh lo = test::transformed(test::flatGrid(0.005, 7), Transform(Vec3(-0.005, 0, 0)));
@@ -192,6 +195,7 @@ TEST(ElasticFoundationQuery, ProximityWindowExcludesTriangles) {
         ElasticFoundationOptions o = options(true);
         o.min_proximity = minP;
         o.max_proximity = maxP;
+        o.free_edge_taper = false;
         MeshOverlapWorkspace ws;
         EfContactResult r;
         evaluateElasticFoundation(casting, target, X_TC, Transform(), o, ws, r);
