@@ -1,7 +1,7 @@
 // Benchmarks of the mesh-to-mesh elastic foundation (tibiofemoral contact): the ray-cast query alone, query +
-// pressures + compartments (warm cache in a solve, along a moving path with rebuilds, cold), the Embree-ray
-// reference method, and the Simbody force's calcForce, on the built-in femoral component vs insert and on the DM
-// meshes (when ../shared is present). Casting = the insert.
+// pressures + compartments (warm cache in a solve, along a moving path with rebuilds, cold; also untapered, with
+// free_edge_taper off), the Embree-ray reference method, and the Simbody force's calcForce, on the built-in
+// femoral component vs insert and on the DM meshes (when ../shared is present). Casting = the insert.
 #include "bodies/MeshIO.h"
 #include "bodies/ParametricFemoralComponent.h"
 #include "bodies/ParametricTibialInsert.h"
@@ -146,9 +146,10 @@ void runQuery(benchmark::State& state, const Case& c) {
     state.counters["entries"] = [&] { double n = 0; for (auto& b : ws.cache.blocks) if (b.near) n += b.entries.size(); return n; }();
 }
 
-void runEvaluate(benchmark::State& state, const Case& c, bool linear) {
+void runEvaluate(benchmark::State& state, const Case& c, bool linear, bool taper = true) {
     ElasticFoundationOptions o;
     o.linear = linear;
+    o.free_edge_taper = taper;
     MeshOverlapWorkspace ws;
     EfContactResult r;
     std::size_t k = 0;
@@ -218,6 +219,7 @@ void runCalcForce(benchmark::State& state, const Case& c) {
 void BM_BuiltinQuery(benchmark::State& s) { runQuery(s, builtinCase()); }
 void BM_BuiltinEvaluateLinear(benchmark::State& s) { runEvaluate(s, builtinCase(), true); }
 void BM_BuiltinEvaluateNonlinear(benchmark::State& s) { runEvaluate(s, builtinCase(), false); }
+void BM_BuiltinEvaluateLinearUntapered(benchmark::State& s) { runEvaluate(s, builtinCase(), true, false); }
 void BM_BuiltinSimbodyCalcForce(benchmark::State& s) { runCalcForce(s, builtinCase()); }
 void BM_BuiltinEvaluateMoving(benchmark::State& s) { runEvaluatePath(s, builtinCase(), false); }
 void BM_BuiltinEvaluateCold(benchmark::State& s) { runEvaluatePath(s, builtinCase(), true); }
@@ -241,6 +243,10 @@ void BM_DmQuery(benchmark::State& s) {
 void BM_DmEvaluateLinear(benchmark::State& s) {
     if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
     runEvaluate(s, *dmCase(), true);
+}
+void BM_DmEvaluateLinearUntapered(benchmark::State& s) {
+    if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
+    runEvaluate(s, *dmCase(), true, false);
 }
 void BM_DmEvaluateMoving(benchmark::State& s) {
     if (!dmCase()) { s.SkipWithError("DM meshes not found under TROCHLEA_SHARED_DIR"); return; }
@@ -273,12 +279,14 @@ void BM_DmSimbodyCalcForce(benchmark::State& s) {
 BENCHMARK(BM_BuiltinQuery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateLinear)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateNonlinear)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BuiltinEvaluateLinearUntapered)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinSimbodyCalcForce)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateMoving)->Arg(300)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuiltinEvaluateEmbreeReference)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmQuery)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmEvaluateLinear)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DmEvaluateLinearUntapered)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmEvaluateMoving)->Arg(300)->Arg(600)->Arg(1000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmEvaluateCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DmEvaluateEmbreeReference)->Unit(benchmark::kMicrosecond);

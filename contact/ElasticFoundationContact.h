@@ -1,7 +1,8 @@
 // Elastic foundation contact between two meshes without Simbody: the ray-cast overlaps of findMeshOverlaps turned
-// into per-triangle pressures (Bei & Fregly 2004 laws), forces -n A P at the casting triangles' centres, and
-// medial/lateral compartment sums, centres of pressure, area and energy. SI: m, Pa, N, N m, J; all results in
-// the target mesh frame T (the Simbody force maps them to ground).
+// into per-triangle pressures (Bei & Fregly 2004 laws, tapered to zero at the target's free edge: see
+// free_edge_taper), forces -n A P at the casting triangles' centres, and medial/lateral compartment sums, centres
+// of pressure, area and energy. SI: m, Pa, N, N m, J; all results in the target mesh frame T (the Simbody force
+// maps them to ground).
 #pragma once
 
 #include "contact/MeshMeshQuery.h"

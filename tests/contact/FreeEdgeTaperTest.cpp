@@ -1,7 +1,8 @@
 // Tests of the elastic foundation's free-edge taper: the target's free boundary (MeshScene), the weight against
 // its closed form on a flat grid, and a flat indenter sliding off a target plate's free edge (continuous force,
 // the closed-form linear-law value while every ray hits w = 1 triangles, zero once all have left, the weighted
-// energy consistent with the force, Embree rays agreeing); a closed target is unchanged.
+// energy consistent with the force, Embree rays agreeing), convergence to the untapered load under refinement; a
+// closed target is unchanged.
 #include "contact/ElasticFoundationContact.h"
 #include "contact/ElasticFoundationLaw.h"
 #include "contact/MeshScene.h"
@@ -207,6 +208,35 @@ TEST(FreeEdgeTaper, EmbreeRaysAgreeWithTheCachedCast) {
         evaluateElasticFoundation(c.casting, c.target, c.X_TC(s, c.d), Transform(),
                                   c.options(true, MeshOverlapMethod::EmbreeRays), ws2, r2);
         EXPECT_NEAR(r1.total.load_N, r2.total.load_N, 1e-9 * c.P * c.A) << s;
+    }
+}
+
+// Refinement: a casting plate (10 x 10 mm, 0.125 mm cells) half over a target plate's free edge (overlap 5 x
+// 10 mm, the edge along a casting grid line). Untapered: F = P A_overlap. Tapered with target cells e (1, 0.5,
+// 0.25 mm, multiples of the casting cell, so that w is affine over every casting triangle and its value at the
+// centroid is its mean): the last ring loses P L e/2 (L = 10 mm, the edge's length in contact), exactly, and the
+// result converges to the untapered one linearly in e.
+TEST(FreeEdgeTaper, ConvergesToTheUntaperedLoadAsTheTargetIsRefined) {
+    const double d = 2e-4, h = 0.01, L = 0.01, Aov = 5e-5;
+    const MeshScene casting(test::flatGrid(0.005, 80));
+    const double P = foundationModulus(46.3e6, 0.46) * d / h;
+    const Transform X_TC(SimTK::Rotation(SimTK::Pi, SimTK::XAxis), Vec3(0.02, 0, -d));
+    double lastLost = 0;
+    for (int n : {40, 80, 160}) {
+        const double e = 0.04 / n;
+        const MeshScene target(test::flatGrid(0.02, n));
+        ElasticFoundationOptions o;
+        o.casting_thickness = o.target_thickness = 0.5 * h;
+        MeshOverlapWorkspace ws;
+        EfContactResult tapered, untapered;
+        evaluateElasticFoundation(casting, target, X_TC, Transform(), o, ws, tapered);
+        o.free_edge_taper = false;
+        evaluateElasticFoundation(casting, target, X_TC, Transform(), o, ws, untapered);
+        EXPECT_NEAR(untapered.total.load_N, P * Aov, 1e-10 * P * Aov) << "e " << e;
+        const double lost = untapered.total.load_N - tapered.total.load_N;
+        EXPECT_NEAR(lost, P * L * e / 2, 1e-9 * P * Aov) << "e " << e;
+        if (lastLost > 0) EXPECT_NEAR(lost / lastLost, 0.5, 1e-6) << "e " << e;
+        lastLost = lost;
     }
 }
 
