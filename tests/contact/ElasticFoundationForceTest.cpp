@@ -44,6 +44,15 @@ struct Rig {
         SimTK::Force::Custom(forces, impl);
         system.realizeTopology();
     }
+    // The contact's body forces alone (ground and the body), in state s (realized to Velocity).
+    SimTK::Vector_<SpatialVec> contactBodyForces(const SimTK::State& s) const {
+        SimTK::Vector_<SpatialVec> bf(matter.getNumBodies());
+        bf.setToZero();
+        SimTK::Vector_<Vec3> pf;
+        SimTK::Vector mf(matter.getNumMobilities());
+        contact->calcForce(s, bf, pf, mf);
+        return bf;
+    }
 };
 
 SpatialVec aboutGroundOrigin(const SpatialVec& F, const Vec3& origin) {  // moment shifted from `origin` to 0
@@ -66,11 +75,7 @@ TEST(ElasticFoundationForce, EqualOppositeAndEqualToPureEvaluation) {
     rig.body.setQToFitTransform(s, X_GT * X_TC * ~X_BC);
     rig.system.realize(s, SimTK::Stage::Dynamics);
 
-    SimTK::Vector_<SpatialVec> bf(rig.matter.getNumBodies());
-    bf.setToZero();
-    SimTK::Vector_<Vec3> pf;
-    SimTK::Vector mf(rig.matter.getNumMobilities());
-    rig.contact->calcForce(s, bf, pf, mf);
+    const SimTK::Vector_<SpatialVec> bf = rig.contactBodyForces(s);
     const EfContactResult res = rig.contact->evaluate(s);
     ASSERT_GT(res.triangles.size(), 50u);
     const double F = res.total.load_N;
@@ -126,11 +131,7 @@ TEST(ElasticFoundationForce, RepeatedPosesGiveTheColdResult) {
         rig.body.setQToFitTransform(s, X_GT * st.X_TC * ~X_BC);
         rig.body.setUToFitLinearVelocity(s, X_GT.R() * Vec3(0, 0, st.vz));
         rig.system.realize(s, SimTK::Stage::Velocity);
-        SimTK::Vector_<SpatialVec> bf(rig.matter.getNumBodies());
-        bf.setToZero();
-        SimTK::Vector_<Vec3> pf;
-        SimTK::Vector mf(rig.matter.getNumMobilities());
-        rig.contact->calcForce(s, bf, pf, mf);
+        const SimTK::Vector_<SpatialVec> bf = rig.contactBodyForces(s);
         res = rig.contact->evaluate(s);
         return bf[rig.body.getMobilizedBodyIndex()];
     };
@@ -176,11 +177,7 @@ TEST(ElasticFoundationForce, DampingCarriesTheFreeEdgeWeight) {
         rig.body.setQToFitTransform(s, X_TC);
         rig.body.setUToFitLinearVelocity(s, Vec3(0, 0, -vIn));  // deeper into the target (normal -z)
         rig.system.realize(s, SimTK::Stage::Velocity);
-        SimTK::Vector_<SpatialVec> bf(rig.matter.getNumBodies());
-        bf.setToZero();
-        SimTK::Vector_<Vec3> pf;
-        SimTK::Vector mf(rig.matter.getNumMobilities());
-        rig.contact->calcForce(s, bf, pf, mf);
+        const SimTK::Vector_<SpatialVec> bf = rig.contactBodyForces(s);
         const double expected = (1 + 1.5 * o.hunt_crossley_damping * vIn) * weighted * K * d / h;
         EXPECT_NEAR(bf[rig.body.getMobilizedBodyIndex()][1][2], expected, 1e-10 * expected) << "x " << sx;
     }

@@ -1,6 +1,7 @@
 // The free tibia on the Grand Challenge DM knee (OpenSim import, read where it lies; skipped without ../shared):
 // the quasi-static sweep 0-120 deg with the tibia's other five coordinates in equilibrium, and the seated extension end to
 // end, both from the model's default pose.
+#include "KneeTestModels.h"
 #include "TestPaths.h"
 
 #include "engine/ModelLoader.h"
@@ -27,32 +28,21 @@ TEST(DmFreeTibia, SweepConvergesFrom0To120WithThePatellaInTheGroove) {
     if (dir.empty()) GTEST_SKIP() << "shared DM folder (../shared/geometry/grand-challenge-dm) is absent";
     ModelDescription d = loadAnyModel(dir + "/DM.osim");
     ASSERT_TRUE(d.tf_contact.has_value());  // from the femur-tibia Smith2018ArticularContactForce
-    d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(120);
-    d.sweep.flexion_step = units::deg(10);
-    KneeModel knee(d);
-    QuasiStaticSweep sweep(d.sweep, true);
-    const ActivityResult r = sweep.run(knee);
+    const ActivityResult r = test::runSweep(d, 0, 120, 10, true);
     ASSERT_TRUE(r.ok) << r.failure;
     ASSERT_EQ(r.table.rows().size(), 13u);
-    const auto res = r.table.column("eq_residual_force_N"), med = r.table.column("tf_contact_medial_N"),
-               lat = r.table.column("tf_contact_lateral_N"), pf = r.table.column("pf_contact_total_N"),
-               conv = r.table.column("eq_converged"), knee_flex = r.table.column("flexion_deg"),
-               pat_flex = r.table.column("patella_flexion_deg"), tilt = r.table.column("patella_tilt_deg"),
-               shift = r.table.column("patella_shift_mm"), boi = r.table.column("boi");
-    for (std::size_t i = 0; i < res.size(); ++i) {
-        EXPECT_EQ(conv[i], 1.0) << "row " << i;
-        EXPECT_LE(res[i], 1e-6) << "row " << i;
+    test::expectConvergedInTheGroove(r);
+    const auto med = r.table.column("tf_contact_medial_N"), lat = r.table.column("tf_contact_lateral_N"),
+               knee_flex = r.table.column("flexion_deg"), pat_flex = r.table.column("patella_flexion_deg");
+    for (std::size_t i = 0; i < med.size(); ++i) {
         EXPECT_GT(med[i] + lat[i], 1.0) << "row " << i;  // the tibia rests on the femur
-        EXPECT_GT(pf[i], 1.0) << "row " << i;            // the patella presses on the femoral component
-        // In the groove: tilt within 20 deg, shift within 10 mm, bisect offset near the middle (0.75 is
-        // subluxation), the patella flexing with the knee and less than it (about 0.6-0.8 x in flexion).
-        EXPECT_LT(std::abs(tilt[i]), 20.0) << "row " << i;
-        EXPECT_LT(std::abs(shift[i]), 10.0) << "row " << i;
-        EXPECT_GT(boi[i], 0.3) << "row " << i;
-        EXPECT_LT(boi[i], 0.7) << "row " << i;
-        if (i > 0) EXPECT_GT(pat_flex[i], pat_flex[i - 1]) << "row " << i;
-        if (knee_flex[i] >= 30) EXPECT_LT(pat_flex[i], knee_flex[i]) << "row " << i;
+        // The patella flexes with the knee and less than it (about 0.6-0.8 x in flexion).
+        if (i > 0) {
+            EXPECT_GT(pat_flex[i], pat_flex[i - 1]) << "row " << i;
+        }
+        if (knee_flex[i] >= 30) {
+            EXPECT_LT(pat_flex[i], knee_flex[i]) << "row " << i;
+        }
     }
 }
 

@@ -28,13 +28,7 @@ double maxAbs(const std::vector<double>& v) {
 // A symmetric knee (geometry, ligaments, loads) keeps the tibia without varus/valgus or rotation and the patella
 // without tilt or spin. The meshes' triangulation (one diagonal direction per quad) is the only asymmetry left.
 TEST(FreeTibia, SymmetricKneeKeepsZeroVarusRotationAndTilt) {
-    ModelDescription d = test::symmetricFreeTibiaModel();
-    d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(90);
-    d.sweep.flexion_step = units::deg(10);
-    KneeModel knee(d);
-    QuasiStaticSweep sweep(d.sweep, true);
-    const ActivityResult r = sweep.run(knee);
+    const ActivityResult r = test::runSweep(test::symmetricFreeTibiaModel(), 0, 90, 10, true);
     ASSERT_TRUE(r.ok) << r.failure;
     EXPECT_LT(maxAbs(r.table.column("tibia_adduction_deg")), 0.01);
     EXPECT_LT(maxAbs(r.table.column("tibia_internal_rotation_deg")), 0.01);
@@ -54,30 +48,14 @@ TEST(FreeTibia, SymmetricKneeKeepsZeroVarusRotationAndTilt) {
 // foundation's free-edge taper a ray crossing that edge changed the load by a whole triangle's share at once
 // (92.49 -> 96.54 N as one more insert triangle came into contact) and Newton stalled at a residual of 0.03 N.
 TEST(FreeTibia, BuiltinSweepConvergesFrom0To120WithBothCondylesAndThePatellaInTheGroove) {
-    ModelDescription d = test::defaultModel();
-    d.sweep.flexion_from = 0;
-    d.sweep.flexion_to = units::deg(120);
-    d.sweep.flexion_step = units::deg(10);
-    KneeModel knee(d);
-    QuasiStaticSweep sweep(d.sweep, true);
-    const ActivityResult r = sweep.run(knee);
+    const ActivityResult r = test::runSweep(test::defaultModel(), 0, 120, 10, true);
     ASSERT_TRUE(r.ok) << r.failure;
     ASSERT_EQ(r.table.rows().size(), 13u);
-    const auto res = r.table.column("eq_residual_force_N"), conv = r.table.column("eq_converged"),
-               med = r.table.column("tf_contact_medial_N"), lat = r.table.column("tf_contact_lateral_N"),
-               pf = r.table.column("pf_contact_total_N"), tilt = r.table.column("patella_tilt_deg"),
-               shift = r.table.column("patella_shift_mm"), boi = r.table.column("boi");
-    for (std::size_t i = 0; i < res.size(); ++i) {
-        EXPECT_EQ(conv[i], 1.0) << "row " << i;
-        EXPECT_LE(res[i], 1e-6) << "row " << i;
+    test::expectConvergedInTheGroove(r);
+    const auto med = r.table.column("tf_contact_medial_N"), lat = r.table.column("tf_contact_lateral_N");
+    for (std::size_t i = 0; i < med.size(); ++i) {
         EXPECT_GT(med[i], 1.0) << "row " << i;  // both condyles carry load
         EXPECT_GT(lat[i], 1.0) << "row " << i;
-        EXPECT_GT(pf[i], 1.0) << "row " << i;  // the patella presses on the femoral component
-        // In the groove: tilt within 20 deg, shift within 10 mm, bisect offset near the middle.
-        EXPECT_LT(std::abs(tilt[i]), 20.0) << "row " << i;
-        EXPECT_LT(std::abs(shift[i]), 10.0) << "row " << i;
-        EXPECT_GT(boi[i], 0.3) << "row " << i;
-        EXPECT_LT(boi[i], 0.7) << "row " << i;
     }
 }
 

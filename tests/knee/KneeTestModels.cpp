@@ -70,13 +70,28 @@ ModelDescription symmetricFreeTibiaModel() {
     return parseModel(symmetricText(true), "symmetric-free-tibia-test-model", dataDir() + "/models");
 }
 
-ActivityResult runSweep(ModelDescription d, double from_deg, double to_deg, double step_deg) {
+ActivityResult runSweep(ModelDescription d, double from_deg, double to_deg, double step_deg, bool freeTibia) {
     d.sweep.flexion_from = units::deg(from_deg);
     d.sweep.flexion_to = units::deg(to_deg);
     d.sweep.flexion_step = units::deg(step_deg);
     KneeModel knee(d);
-    QuasiStaticSweep sweep(d.sweep);
+    QuasiStaticSweep sweep(d.sweep, freeTibia);
     return sweep.run(knee);
+}
+
+void expectConvergedInTheGroove(const ActivityResult& r) {
+    const auto res = r.table.column("eq_residual_force_N"), conv = r.table.column("eq_converged"),
+               pf = r.table.column("pf_contact_total_N"), tilt = r.table.column("patella_tilt_deg"),
+               shift = r.table.column("patella_shift_mm"), boi = r.table.column("boi");
+    for (std::size_t i = 0; i < res.size(); ++i) {
+        EXPECT_EQ(conv[i], 1.0) << "row " << i;
+        EXPECT_LE(res[i], 1e-6) << "row " << i;
+        EXPECT_GT(pf[i], 1.0) << "row " << i;  // the patella presses on the femoral component
+        EXPECT_LT(std::abs(tilt[i]), 20.0) << "row " << i;
+        EXPECT_LT(std::abs(shift[i]), 10.0) << "row " << i;
+        EXPECT_GT(boi[i], 0.3) << "row " << i;  // 0.75 is subluxation
+        EXPECT_LT(boi[i], 0.7) << "row " << i;
+    }
 }
 
 void expectSymmetricTracking(const ActivityResult& sweep, double angle_deg, double shift_mm, double boi) {

@@ -17,8 +17,12 @@ ModelDescription symmetricModel();
 // tibiofemoral contact, for the free tibia.
 ModelDescription symmetricFreeTibiaModel();
 
-// The model's quasi-static sweep from from_deg to to_deg in step_deg steps, on a knee built from `d`.
-ActivityResult runSweep(ModelDescription d, double from_deg, double to_deg, double step_deg);
+// The model's quasi-static sweep from from_deg to to_deg in step_deg steps, on a knee built from `d`; with
+// freeTibia the tibia's five other coordinates are in equilibrium too.
+ActivityResult runSweep(ModelDescription d, double from_deg, double to_deg, double step_deg, bool freeTibia = false);
+// Every row of a sweep converged (residual <= 1e-6 N) with the patella pressing on the femoral component (> 1 N)
+// and in the groove: |tilt| < 20 deg, |shift| < 10 mm, 0.3 < BOI < 0.7 (gtest failures name the row).
+void expectConvergedInTheGroove(const ActivityResult& sweep);
 // Every row of a sweep of a symmetric knee: |tilt|, |spin| <= angle_deg, |shift| <= shift_mm, |BOI - 0.5| <= boi
 // (gtest failures name the row).
 void expectSymmetricTracking(const ActivityResult& sweep, double angle_deg, double shift_mm, double boi);
