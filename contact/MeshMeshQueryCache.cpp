@@ -66,7 +66,10 @@ void movedBox(const Transform& X_AB, const Vec3& lo, const Vec3& hi, Vec3& outLo
     }
 }
 
-// Frobenius norm of R1 - R0 (>= its 2-norm: |(R1 - R0) v| <= this |v| for every v).
+// An upper bound of the 2-norm of R1 - R0 (|(R1 - R0) v| <= this |v| for every v). R1 - R0 = (R - I) R0 with R
+// = R1 R0^T a rotation by some angle t, whose R - I has singular values 2 sin(t/2) (twice) and 0: the 2-norm is
+// 2 sin(t/2), exactly the Frobenius norm over sqrt(2). Computed from the Frobenius norm, with a relative margin
+// far above its rounding (kSlack covers the absolute part).
 double rotationChange(const SimTK::Rotation& R1, const SimTK::Rotation& R0) {
     const SimTK::Mat33& A = R1.asMat33();
     const SimTK::Mat33& B = R0.asMat33();
@@ -77,7 +80,7 @@ double rotationChange(const SimTK::Rotation& R1, const SimTK::Rotation& R0) {
             s += d * d;
         }
     }
-    return std::sqrt(s);
+    return std::sqrt(0.5 * s) * (1 + 1e-9);
 }
 
 // Upper bound of how far any point within `radius` of centre_C has moved between poses X0 and X1 (m).

@@ -118,7 +118,7 @@ struct MeshRayCache {
         long long stamp = -1;     // call for which the motion below was computed
         SimTK::Mat33 dR;          // R_now - R_anchor
         SimTK::Vec3 dp;           // p_now - p_anchor
-        double dRnorm = 0;        // Frobenius norm of dR
+        double dRnorm = 0;        // 2-norm bound of dR (rotationChange)
         double allMoved = 0;      // motion bound of every casting segment point since the anchor
         // Blocks leaving this anchor in call successorCall were rebuilt at anchor `successor` (-1: at the call's
         // own pose), a pose extrapolated ahead along the motion from this anchor to that call's pose.
