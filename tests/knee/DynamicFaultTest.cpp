@@ -1,0 +1,137 @@
+// Faults in motion (issue 4 part 5): a dislocating patella and a condyle lifting off stop a dynamic run with a
+// message naming the fault, the time and the flexion; the rows so far are kept, all finite, and the last one is the
+// sample at which the fault was seen. Real physics provokes each fault on the built-in knee; a control run without
+// the provocation shows the same motion runs through.
+#include "KneeTestModels.h"
+
+#include "engine/Units.h"
+#include "knee/KneeModel.h"
+#include "knee/PassiveFlexion.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace trochlea {
+namespace {
+
+// Passive flexion from_deg -> to_deg at speed_deg_s (the model's constant 40 N quadriceps).
+ActivityResult passiveFlexion(ModelDescription d, double from_deg, double to_deg, double speed_deg_s) {
+    d.activity.type = "passive-flexion";
+    d.activity.range_given = true;
+    d.activity.speed = units::deg(speed_deg_s);
+    d.sweep.flexion_from = units::deg(from_deg);
+    d.sweep.flexion_to = units::deg(to_deg);
+    KneeModel knee(d);
+    PassiveFlexion act(d);
+    return act.run(knee);
+}
+
+double cell(const ActivityResult& r, std::size_t row, const char* column) {
+    return r.table.rows().at(row).at(r.table.columnIndex(column));
+}
+
+// Every column that is finite in every row of the normal run is finite in every row of the faulting one, except
+// the centre of pressure of an unloaded tibial compartment (tf_<side>_cop_*: undefined without load).
+void expectFiniteWhereNormalIs(const ActivityResult& faulting, const ActivityResult& normal) {
+    ASSERT_EQ(faulting.table.columns(), normal.table.columns());
+    const auto undefinedCop = [&](const std::string& column, std::size_t row) {
+        for (const std::string side : {"medial", "lateral"})
+            if (column.rfind("tf_" + side + "_cop_", 0) == 0)
+                return cell(faulting, row, ("tf_contact_" + side + "_N").c_str()) == 0;
+        return false;
+    };
+    for (std::size_t c = 0; c < normal.table.columns().size(); ++c) {
+        bool finiteInNormal = true;
+        for (const auto& row : normal.table.rows()) finiteInNormal = finiteInNormal && std::isfinite(row[c]);
+        if (!finiteInNormal) continue;
+        const std::string& name = normal.table.columns()[c];
+        for (std::size_t i = 0; i < faulting.table.rows().size(); ++i)
+            if (!undefinedCop(name, i))
+                EXPECT_TRUE(std::isfinite(faulting.table.rows()[i][c])) << name << " in row " << i << " of the faulting run";
+    }
+}
+
+// The failure names the time and flexion of the table's last row (the sample where the fault was seen).
+void expectMessageNamesTheLastRow(const ActivityResult& r) {
+    const std::size_t last = r.table.rows().size() - 1;
+    char at[96];
+    std::snprintf(at, sizeof at, "at t = %.3f s, flexion %.2f deg", cell(r, last, "time_s"), cell(r, last, "flexion_deg"));
+    EXPECT_NE(r.failure.find(at), std::string::npos) << r.failure << " (want '" << at << "')";
+}
+
+// A quadriceps pulling 52 deg lateral of the femoral axis in the frontal plane (its femoral point 300 mm lateral,
+// 230 mm above the patella) drags the patella out of the groove as the knee flexes from 20 deg: BOI passes 1 (all of
+// the patella lateral of the sulcus) and the run stops there. The same knee with the model's sagittal quadriceps
+// stays in the groove past that flexion.
+TEST(DynamicFaults, LateralQuadricepsPullDislocatesThePatellaInPassiveFlexion) {
+    ModelDescription d = test::defaultModel();
+    d.quadriceps.p_F_origin = SimTK::Vec3(0.020, 0.250, 0.300);
+    const double duration_s = 70.0 / 40.0;
+    const ActivityResult r = passiveFlexion(d, 20, 90, 40);
+    ASSERT_FALSE(r.ok);
+    EXPECT_NE(r.failure.find("the patella dislocates laterally (BOI"), std::string::npos) << r.failure;
+    expectMessageNamesTheLastRow(r);
+    const std::size_t last = r.table.rows().size() - 1;
+    ASSERT_GT(last, 5u) << "the patella should dislocate during the motion, not at its start";
+    EXPECT_GT(cell(r, last, "boi"), 1.0);
+    for (std::size_t i = 0; i < last; ++i) EXPECT_LE(cell(r, i, "boi"), 1.0) << "row " << i;  // the first sample beyond
+    EXPECT_LT(cell(r, last, "time_s"), duration_s - 0.5);
+    EXPECT_GT(cell(r, last, "patella_shift_mm"), cell(r, 0, "patella_shift_mm"));  // it went laterally
+
+    const ActivityResult normal = passiveFlexion(test::defaultModel(), 20, 50, 40);
+    ASSERT_TRUE(normal.ok) << normal.failure;
+    EXPECT_GT(cell(normal, normal.table.rows().size() - 1, "flexion_deg"), cell(r, last, "flexion_deg"));
+    for (std::size_t i = 0; i < normal.table.rows().size(); ++i) EXPECT_LT(cell(normal, i, "boi"), 0.75) << "row " << i;
+    expectFiniteWhereNormalIs(r, normal);
+}
+
+// The mirror-symmetric knee lying on its side: gravity tilted 27 deg from the tibia's long axis toward lateral
+// (+Z) pulls the shank into valgus and unloads the medial condyle as the knee extends from 30 deg; tilted toward
+// medial it unloads the lateral condyle, at the same time and flexion (mirror symmetry). With gravity along the
+// leg both condyles stay loaded over the same motion. (27 deg: at 20 deg both condyles stay loaded from 30 to 90
+// deg, at 35 deg the medial one is off at the start.)
+TEST(DynamicFaults, SidewaysGravityLiftsOffOneCondyleMirrorSymmetrically) {
+    const double g = 9.81, tilt = units::deg(27.0), duration_s = 1.0;
+    ActivityResult run[2];  // [0] gravity tilted laterally, [1] medially
+    for (int side = 0; side < 2; ++side) {
+        ModelDescription d = test::symmetricFreeTibiaModel();
+        d.gravity_F = SimTK::Vec3(0, -g * std::cos(tilt), (side == 0 ? 1 : -1) * g * std::sin(tilt));
+        run[side] = passiveFlexion(d, 30, 0, 30);
+        const ActivityResult& r = run[side];
+        ASSERT_FALSE(r.ok) << "side " << side;
+        const char* off = side == 0 ? "tf_contact_medial_N" : "tf_contact_lateral_N";
+        const char* on = side == 0 ? "tf_contact_lateral_N" : "tf_contact_medial_N";
+        EXPECT_NE(r.failure.find(side == 0 ? "lift-off of the medial condyle (lateral load"
+                                           : "lift-off of the lateral condyle (medial load"),
+                  std::string::npos)
+            << r.failure;
+        expectMessageNamesTheLastRow(r);
+        const std::size_t last = r.table.rows().size() - 1;
+        ASSERT_GT(last, 5u) << "the condyle should lift off during the motion, not at its start";
+        EXPECT_EQ(cell(r, last, off), 0.0);
+        EXPECT_GT(cell(r, last, on), 20.0);
+        for (std::size_t i = 0; i < last; ++i) EXPECT_GT(cell(r, i, off), 0.0) << "row " << i;
+        EXPECT_LT(cell(r, last, "time_s"), duration_s - 0.2);
+    }
+    const std::size_t last0 = run[0].table.rows().size() - 1, last1 = run[1].table.rows().size() - 1;
+    EXPECT_EQ(last0, last1);  // the same sample
+    EXPECT_NEAR(cell(run[0], last0, "flexion_deg"), cell(run[1], last1, "flexion_deg"), 1e-6);
+    EXPECT_NEAR(cell(run[0], last0, "tf_contact_lateral_N"), cell(run[1], last1, "tf_contact_medial_N"),
+                0.02 * cell(run[1], last1, "tf_contact_medial_N"));
+    EXPECT_NEAR(cell(run[0], last0, "patella_shift_mm"), -cell(run[1], last1, "patella_shift_mm"), 0.05);
+
+    const ActivityResult normal = passiveFlexion(test::symmetricFreeTibiaModel(), 30, 0, 30);
+    ASSERT_TRUE(normal.ok) << normal.failure;
+    for (std::size_t i = 0; i < normal.table.rows().size(); ++i) {
+        EXPECT_GT(cell(normal, i, "tf_contact_medial_N"), 0.0) << "row " << i;
+        EXPECT_GT(cell(normal, i, "tf_contact_lateral_N"), 0.0) << "row " << i;
+    }
+    expectFiniteWhereNormalIs(run[0], normal);
+    expectFiniteWhereNormalIs(run[1], normal);
+}
+
+}  // namespace
+}  // namespace trochlea
