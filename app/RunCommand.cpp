@@ -119,6 +119,9 @@ int runCommand(const std::vector<std::string>& args) {
         std::filesystem::create_directories(out);
         const std::string csv = (std::filesystem::path(out) / "results.csv").string();
         result.table.addComment("model file: " + std::filesystem::absolute(model).string());
+        if (!result.ok)  // the reason in the file too; the rows so far follow, the last one the last state sampled
+            result.table.addComment("status: failed: " + result.failure + " (the last row is the last sample: its "
+                                    "tibia and patella coordinates are the state there)");
         result.table.write(csv);
         printSummary(result.table);
         const double build_s = std::chrono::duration<double>(t1 - t0).count();

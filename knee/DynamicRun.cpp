@@ -92,8 +92,12 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
     integ.setAccuracy(settings.accuracy);
     integ.setConstraintTolerance(1e-6);
     integ.setReturnEveryInternalStep(false);
+    // Back to us every so many internal steps (ReachedStepLimit, passed on by the TimeStepper when it reports all
+    // significant states), so that the time limit is also checked inside a sample interval: a run whose steps have
+    // become tiny stops at its limit instead of grinding on within one interval. The steps themselves are unchanged.
+    integ.setInternalStepLimit(200);
     SimTK::TimeStepper ts(knee.system(), integ);
-    ts.setReportAllSignificantStates(false);
+    ts.setReportAllSignificantStates(true);
     ts.initialize(start);
     knee.setState(ts.getState());
 
@@ -115,20 +119,24 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
     none.iterations = -1;
     for (int k = 0; k <= samples; ++k) {
         const double t = k * settings.sample_interval_s;
-        if (k > 0 && settings.time_limit_passed && settings.time_limit_passed()) {
-            result.ok = false;
-            result.failure = "time limit reached " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion));
-            return;
-        }
         if (k > 0) {
             try {
-                const SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(t);
-                if (st == SimTK::Integrator::EndOfSimulation || ts.getTime() < t - 1e-9) {
-                    knee.setState(ts.getState());
-                    result.ok = false;
-                    result.failure = "the integrator stopped " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) +
-                                     " (" + integ.getTerminationReasonString(integ.getTerminationReason()) + ")";
-                    return;
+                while (ts.getTime() < t - 1e-9) {
+                    if (settings.time_limit_passed && settings.time_limit_passed()) {
+                        knee.setState(ts.getState());
+                        result.ok = false;
+                        result.failure = "time limit reached " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion));
+                        return;
+                    }
+                    const SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(t);
+                    if (st == SimTK::Integrator::EndOfSimulation) {
+                        knee.setState(ts.getState());
+                        result.ok = false;
+                        result.failure = "the integrator stopped " +
+                                         at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) + " (" +
+                                         integ.getTerminationReasonString(integ.getTerminationReason()) + ")";
+                        return;
+                    }
                 }
             } catch (const std::exception& e) {
                 knee.setState(ts.getState());
@@ -143,7 +151,13 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
         }
         if (!finiteState(knee.state())) {
             result.ok = false;
-            result.failure = "the state became non-finite " + at(t, NAN);
+            // No NaN in the message: the time it was found, and the last finite sample (the table's last row).
+            const auto& rows = result.table.rows();
+            result.failure = rows.empty() ? "the starting state is non-finite"
+                                          : "the state became non-finite by t = " + std::to_string(t) +
+                                                " s (last finite sample " +
+                                                at(recorder.value(rows.back(), "time_s"),
+                                                   recorder.value(rows.back(), "flexion_deg")) + ")";
             return;
         }
         const std::vector<double> row = recorder.sample(knee, k == 0 ? startReport : none);

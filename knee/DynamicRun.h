@@ -43,7 +43,7 @@ struct DynamicRunSettings {
     bool stop_on_lift_off = true;
     double lift_off_min_load_N = 20;   // a condyle lifts off: zero load while the other carries more than this
     double dislocation_boi = 1.0;      // the patella dislocates: BOI beyond this (all of it lateral of the sulcus)
-    std::function<bool()> time_limit_passed;  // checked between samples (a study case's time limit); may be empty
+    std::function<bool()> time_limit_passed;  // checked every 200 integrator steps (a study case's time limit); may be empty
     // A tracking activity's target flexion at time t (rad; may be empty) and the largest |flexion - target| (rad)
     // a sample may show before the run stops as a knee that lost control (the muscles cannot hold it).
     std::function<double(double)> target_flexion;

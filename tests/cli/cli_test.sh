@@ -56,5 +56,11 @@ else
     echo "skipped: mpfl on the DM knee (../shared/geometry/grand-challenge-dm is absent)"
 fi
 check "bad mpfl_graft attachment" 2 "mpfl_graft.attachment" "$exe" run "$scratch/badgraft.yaml" --out "$scratch/run_bad"
+# A run that faults (the quadriceps pulled 52 deg lateral: the patella dislocates in passive flexion) exits 3 with
+# the reason, and results.csv keeps the rows so far with the reason in its header.
+sed 's/toward_femur_point_mm: \[20, 250, 0\]/toward_femur_point_mm: [20, 250, 300]/' "$data/models/default.yaml" > "$scratch/lateral_quad.yaml"
+check "a faulting run exits 3 with the reason" 3 "the patella dislocates laterally" "$exe" run "$scratch/lateral_quad.yaml" --activity passive-flexion --flexion 20:90 --speed 40 --out "$scratch/run_fault"
+rows=$(grep -vc '^#' "$scratch/run_fault/results.csv")
+[[ $rows -gt 5 && $rows -lt 120 ]] && grep -q '^# status: failed: the patella dislocates laterally (BOI .*) at t = ' "$scratch/run_fault/results.csv" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL faulting run: results.csv has $rows lines (want header + the rows up to the fault, fewer than the full run's 176) or no 'status: failed' line"; }
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

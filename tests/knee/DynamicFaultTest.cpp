@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -131,6 +132,35 @@ TEST(DynamicFaults, SidewaysGravityLiftsOffOneCondyleMirrorSymmetrically) {
     }
     expectFiniteWhereNormalIs(run[0], normal);
     expectFiniteWhereNormalIs(run[1], normal);
+}
+
+// A run whose integrator grinds (an accuracy of 1e-14, far beyond the file's limit of 1e-8: steps too small to
+// finish even one 0.01 s sample interval in minutes) stops at its time limit with the rows so far instead of hanging:
+// the limit is checked every 200 internal steps, not only between samples (before that, this run went on > 120 s).
+// The wall-time bound only tells a stop from a hang; it is not a speed test.
+TEST(DynamicFaults, AGrindingRunStopsAtItsTimeLimit) {
+    ModelDescription d = test::defaultModel();
+    d.activity.type = "passive-flexion";
+    d.activity.range_given = true;
+    d.sweep.flexion_from = 0;
+    d.sweep.flexion_to = units::deg(40);
+    d.activity.accuracy = 1e-14;
+    KneeModel knee(d);
+    PassiveFlexion act(d);
+    const auto start = Activity::Clock::now();
+    act.setDeadline(start + std::chrono::milliseconds(300));
+    const ActivityResult r = act.run(knee);
+    const double wall_s = std::chrono::duration<double>(Activity::Clock::now() - start).count();
+    ASSERT_FALSE(r.ok);
+    EXPECT_NE(r.failure.find("time limit reached at t = "), std::string::npos) << r.failure;
+    EXPECT_NE(r.failure.find(" s, flexion "), std::string::npos) << r.failure;
+    EXPECT_LT(wall_s, 20.0);
+    ASSERT_GE(r.table.rows().size(), 1u);  // the start
+    for (const auto& row : r.table.rows()) {
+        EXPECT_LT(row[r.table.columnIndex("time_s")], 1.0);
+        for (const char* c : {"flexion_deg", "patella_tilt_deg", "boi", "pf_contact_total_N"})
+            EXPECT_TRUE(std::isfinite(row[r.table.columnIndex(c)])) << c;
+    }
 }
 
 }  // namespace
