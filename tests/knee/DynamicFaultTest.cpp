@@ -1,7 +1,9 @@
 // Faults in motion (issue 4 part 5): a dislocating patella and a condyle lifting off stop a dynamic run with a
 // message naming the fault, the time and the flexion; the rows so far are kept, all finite, and the last one is the
 // sample at which the fault was seen. Real physics provokes each fault on the built-in knee; a control run without
-// the provocation shows the same motion runs through.
+// the provocation goes through the same motion past the fault. A run whose integrator grinds stops at its time limit.
+// (The integrator-failure and non-finite-state branches of knee/DynamicRun.cpp are not provoked here: no valid model
+// found makes Simbody's integrators throw or the state non-finite; the force elements guard their divisions.)
 #include "KneeTestModels.h"
 
 #include "engine/Units.h"
