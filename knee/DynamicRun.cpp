@@ -141,7 +141,13 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
             } catch (const std::exception& e) {
                 knee.setState(ts.getState());
                 result.ok = false;
-                std::string what = e.what();
+                std::string what;  // one line: Simbody's messages span several
+                for (const char c : std::string(e.what())) {
+                    if (c == '\n' || c == '\r') {
+                        if (!what.empty() && what.back() != ' ') what += ' ';
+                    } else if (c != ' ' || (!what.empty() && what.back() != ' '))
+                        what += c;
+                }
                 if (what.size() > 200) what = what.substr(0, 200) + "...";
                 result.failure = "the integrator failed " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) +
                                  ": " + what;

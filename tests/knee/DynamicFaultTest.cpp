@@ -2,8 +2,9 @@
 // message naming the fault, the time and the flexion; the rows so far are kept, all finite, and the last one is the
 // sample at which the fault was seen. Real physics provokes each fault on the built-in knee; a control run without
 // the provocation goes through the same motion past the fault. A run whose integrator grinds stops at its time limit.
-// (The integrator-failure and non-finite-state branches of knee/DynamicRun.cpp are not provoked here: no valid model
-// found makes Simbody's integrators throw or the state non-finite; the force elements guard their divisions.)
+// (The non-finite-state branch of knee/DynamicRun.cpp is not provoked here, nor an integrator failure mid-run: no model
+// found makes the state non-finite or an integrator throw mid-run; the force elements guard their divisions. An
+// integrator that refuses its accuracy at the first step is tested.)
 #include "KneeTestModels.h"
 
 #include "engine/Units.h"
@@ -163,6 +164,23 @@ TEST(DynamicFaults, AGrindingRunStopsAtItsTimeLimit) {
         for (const char* c : {"flexion_deg", "patella_tilt_deg", "boi", "pf_contact_total_N"})
             EXPECT_TRUE(std::isfinite(row[r.table.columnIndex(c)])) << c;
     }
+}
+
+// An integrator that gives up: CPodes refuses an accuracy of 1e-20 (far beyond double precision and the file's
+// limit of 1e-8) on its first step. The run stops at once with the integrator's reason on one line (the failure goes
+// into results.csv's header as a comment), the starting row kept: the state where it failed.
+TEST(DynamicFaults, AnIntegratorThatGivesUpStopsTheRunWithItsReason) {
+    ModelDescription d = test::defaultModel();
+    d.activity.integrator = "cpodes";
+    d.activity.accuracy = 1e-20;
+    const ActivityResult r = passiveFlexion(d, 0, 40, 20);
+    ASSERT_FALSE(r.ok);
+    EXPECT_EQ(r.failure.rfind("the integrator failed at t = 0.000 s, flexion 0.00 deg: ", 0), 0u) << r.failure;
+    EXPECT_NE(r.failure.find("Integrator step failed at time 0"), std::string::npos) << r.failure;
+    EXPECT_EQ(r.failure.find('\n'), std::string::npos) << r.failure;
+    ASSERT_EQ(r.table.rows().size(), 1u);
+    for (const char* c : {"time_s", "flexion_deg", "patella_tilt_deg", "boi", "pf_contact_total_N"})
+        EXPECT_TRUE(std::isfinite(cell(r, 0, c))) << c;
 }
 
 }  // namespace
