@@ -4,7 +4,8 @@
 // the provocation goes through the same motion past the fault. A run whose integrator grinds stops at its time limit.
 // (The non-finite-state branch of knee/DynamicRun.cpp is not provoked here, nor an integrator failure mid-run: no model
 // found makes the state non-finite or an integrator throw mid-run; the force elements guard their divisions. An
-// integrator that refuses its accuracy at the first step is tested.)
+// integrator that refuses its accuracy at the first step is tested.) A patella pulled off the femoral component
+// under quadriceps load stops the run as well.
 #include "KneeTestModels.h"
 
 #include "engine/Units.h"
@@ -38,13 +39,16 @@ double cell(const ActivityResult& r, std::size_t row, const char* column) {
 }
 
 // Every column that is finite in every row of the normal run is finite in every row of the faulting one, except
-// the centre of pressure of an unloaded tibial compartment (tf_<side>_cop_*: undefined without load).
+// where a contact carries no load: the centre of pressure of an unloaded tibial compartment (tf_<side>_cop_*) and
+// the point and rim angle of an absent PF contact (pf_contact_x/y/z_mm, pf_contact_rim_angle_deg) are undefined.
 void expectFiniteWhereNormalIs(const ActivityResult& faulting, const ActivityResult& normal) {
     ASSERT_EQ(faulting.table.columns(), normal.table.columns());
     const auto undefinedCop = [&](const std::string& column, std::size_t row) {
         for (const std::string side : {"medial", "lateral"})
             if (column.rfind("tf_" + side + "_cop_", 0) == 0)
                 return cell(faulting, row, ("tf_contact_" + side + "_N").c_str()) == 0;
+        for (const char* pf : {"pf_contact_x_mm", "pf_contact_y_mm", "pf_contact_z_mm", "pf_contact_rim_angle_deg"})
+            if (column == pf) return cell(faulting, row, "pf_contact_total_N") == 0;
         return false;
     };
     for (std::size_t c = 0; c < normal.table.columns().size(); ++c) {
@@ -181,6 +185,34 @@ TEST(DynamicFaults, AnIntegratorThatGivesUpStopsTheRunWithItsReason) {
     ASSERT_EQ(r.table.rows().size(), 1u);
     for (const char* c : {"time_s", "flexion_deg", "patella_tilt_deg", "boi", "pf_contact_total_N"})
         EXPECT_TRUE(std::isfinite(cell(r, 0, c))) << c;
+}
+
+// A quadriceps pulling along a fixed direction 35 deg anterior of the femoral axis (no wrap) holds the patella in
+// the groove in flexion, where the tendon bends over the condyles, and lifts it off the femoral component as the
+// knee extends (at about 29 deg): the run stops at the first sample with the quadriceps loaded and no PF contact.
+// (20 deg keeps the contact down to 0 deg; 50 deg loses it at about 52 deg.) The model's quadriceps keeps the
+// contact over the same motion.
+TEST(DynamicFaults, AnteriorQuadricepsPullLiftsThePatellaOffTheFemoralComponent) {
+    ModelDescription d = test::defaultModel();
+    d.quadriceps.line = QuadricepsLoad::Line::FixedDirection;
+    const double a = units::deg(35.0);
+    d.quadriceps.direction_F = SimTK::Vec3(std::sin(a), std::cos(a), 0);
+    d.quadriceps.wrap = false;
+    const ActivityResult r = passiveFlexion(d, 60, 0, 40);
+    ASSERT_FALSE(r.ok);
+    ASSERT_GT(r.table.rows().size(), 10u) << "the contact should be lost during the motion: " << r.failure;
+    EXPECT_NE(r.failure.find("the patella lost contact with the femoral component under quadriceps load"),
+              std::string::npos) << r.failure;
+    expectMessageNamesTheLastRow(r);
+    const std::size_t last = r.table.rows().size() - 1;
+    EXPECT_EQ(cell(r, last, "pf_contact_total_N"), 0.0);
+    EXPECT_GT(cell(r, last, "quadriceps_force_N"), 1.0);
+    for (std::size_t i = 0; i < last; ++i) EXPECT_GT(cell(r, i, "pf_contact_total_N"), 0.0) << "row " << i;
+    const ActivityResult normal = passiveFlexion(test::defaultModel(), 60, 0, 40);
+    ASSERT_TRUE(normal.ok) << normal.failure;
+    for (std::size_t i = 0; i < normal.table.rows().size(); ++i)
+        EXPECT_GT(cell(normal, i, "pf_contact_total_N"), 0.0) << "row " << i;
+    expectFiniteWhereNormalIs(r, normal);
 }
 
 }  // namespace
