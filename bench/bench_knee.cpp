@@ -159,6 +159,18 @@ void BM_FullEquilibrium12ContinuationStep45(benchmark::State& st) {
 }
 BENCHMARK(BM_FullEquilibrium12ContinuationStep45)->Unit(benchmark::kMillisecond);
 
+// The integrator's steps and force evaluations of a dynamic run (its table's "integrator work" comment) as counters.
+void integratorWorkCounters(benchmark::State& st, const ActivityResult& r) {
+    for (const std::string& c : r.table.comments()) {
+        int steps = 0, attempted = 0, evaluations = 0;
+        if (std::sscanf(c.c_str(), "integrator work: %d steps (%d attempted), %d force evaluations", &steps, &attempted,
+                        &evaluations) == 3) {
+            st.counters["steps"] = steps;
+            st.counters["force_evaluations"] = evaluations;
+        }
+    }
+}
+
 // The whole seated extension 80 -> 10 -> 80 deg at 20 deg/s: the starting equilibrium, the static force table and
 // the integration (7.5 s of motion), with the activity's default integrator (bdf2) or a named one; counters: the
 // integrator's steps and force evaluations (from the table's header).
@@ -174,14 +186,7 @@ void seatedCycle(benchmark::State& st, ModelDescription d, const std::string& in
         r = act.run(knee);
         if (!r.ok) st.SkipWithError(r.failure.c_str());
     }
-    for (const std::string& c : r.table.comments()) {
-        int steps = 0, attempted = 0, evaluations = 0;
-        if (std::sscanf(c.c_str(), "integrator work: %d steps (%d attempted), %d force evaluations", &steps, &attempted,
-                        &evaluations) == 3) {
-            st.counters["steps"] = steps;
-            st.counters["force_evaluations"] = evaluations;
-        }
-    }
+    integratorWorkCounters(st, r);
 }
 void BM_SeatedExtensionCycle(benchmark::State& st) { seatedCycle(st, defaultModel(), ""); }
 BENCHMARK(BM_SeatedExtensionCycle)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
@@ -225,14 +230,7 @@ void BM_SquatCycle(benchmark::State& st) {
         if (!r.ok) st.SkipWithError(r.failure.c_str());
         st.counters["rows"] = double(r.table.rows().size());
     }
-    for (const std::string& c : r.table.comments()) {
-        int steps = 0, attempted = 0, evaluations = 0;
-        if (std::sscanf(c.c_str(), "integrator work: %d steps (%d attempted), %d force evaluations", &steps, &attempted,
-                        &evaluations) == 3) {
-            st.counters["steps"] = steps;
-            st.counters["force_evaluations"] = evaluations;
-        }
-    }
+    integratorWorkCounters(st, r);
 }
 BENCHMARK(BM_SquatCycle)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 

@@ -59,14 +59,23 @@ SpatialVec aboutGroundOrigin(const SpatialVec& F, const Vec3& origin) {  // mome
     return SpatialVec(F[0] + SimTK::cross(origin, F[1]), F[1]);
 }
 
+// A sphere patch (radius R, on a free body placed by X_BC) and a plate fixed in ground (tilted and offset by X_GT),
+// the patch to be pressed d = 0.1 mm into the plate.
+struct PressedSphere {
+    const double R = 0.02, d = 1e-4;
+    std::shared_ptr<const MeshScene> sphere = std::make_shared<const MeshScene>(
+        test::spherePatch(R, SimTK::Pi / 2 - 0.15, SimTK::Pi / 2 + 0.15, 60, -0.15, 0.15, 60));
+    std::shared_ptr<const MeshScene> plate = std::make_shared<const MeshScene>(test::flatGrid(0.01, 10));
+    Transform X_GT{Rotation(0.3, SimTK::XAxis), Vec3(0.01, 0.02, -0.03)};
+    Transform X_BC{Rotation(0.5, SimTK::ZAxis), Vec3(0.004, -0.002, 0.001)};
+};
+
 // (f) A sphere patch on a free body pressed 0.1 mm into a plate fixed (tilted, offset) in ground.
 TEST(ElasticFoundationForce, EqualOppositeAndEqualToPureEvaluation) {
-    const double R = 0.02, d = 1e-4;
-    auto sphere = std::make_shared<const MeshScene>(
-        test::spherePatch(R, SimTK::Pi / 2 - 0.15, SimTK::Pi / 2 + 0.15, 60, -0.15, 0.15, 60));
-    auto plate = std::make_shared<const MeshScene>(test::flatGrid(0.01, 10));
-    const Transform X_GT(Rotation(0.3, SimTK::XAxis), Vec3(0.01, 0.02, -0.03));
-    const Transform X_BC(Rotation(0.5, SimTK::ZAxis), Vec3(0.004, -0.002, 0.001));
+    const PressedSphere c;
+    const double R = c.R, d = c.d;
+    const auto &sphere = c.sphere, &plate = c.plate;
+    const Transform &X_GT = c.X_GT, &X_BC = c.X_BC;
     ElasticFoundationOptions o;
     Rig rig(plate, X_GT, sphere, X_BC, o);
     // The casting mesh placed in T as in the query tests: patch centre (+x) turned to -z, centre at R - d.
@@ -111,12 +120,10 @@ TEST(ElasticFoundationForce, EqualOppositeAndEqualToPureEvaluation) {
 // the first pose again) gives, bit for bit, what a force that never saw the earlier states gives; with damping,
 // so that the velocity-only change must change the force.
 TEST(ElasticFoundationForce, RepeatedPosesGiveTheColdResult) {
-    const double R = 0.02, d = 1e-4;
-    auto sphere = std::make_shared<const MeshScene>(
-        test::spherePatch(R, SimTK::Pi / 2 - 0.15, SimTK::Pi / 2 + 0.15, 60, -0.15, 0.15, 60));
-    auto plate = std::make_shared<const MeshScene>(test::flatGrid(0.01, 10));
-    const Transform X_GT(Rotation(0.3, SimTK::XAxis), Vec3(0.01, 0.02, -0.03));
-    const Transform X_BC(Rotation(0.5, SimTK::ZAxis), Vec3(0.004, -0.002, 0.001));
+    const PressedSphere c;
+    const double R = c.R, d = c.d;
+    const auto &sphere = c.sphere, &plate = c.plate;
+    const Transform &X_GT = c.X_GT, &X_BC = c.X_BC;
     ElasticFoundationOptions o;
     o.hunt_crossley_damping = 0.5;
     const Transform X_TC(Rotation(SimTK::Pi / 2, SimTK::YAxis), Vec3(0.001, -0.0015, R - d));

@@ -3,6 +3,7 @@
 // vasti, wrapping over their femoral cylinders on the quadrant's side) carry the rig's ankle load. It completes,
 // tracks the target flexion within 3 deg at every sample (measured 2.33 deg, the lag at the turn near 90 deg),
 // every sharing is feasible and the patella stays pressed on the femoral component, in the groove.
+#include "KneeTestModels.h"
 #include "TestPaths.h"
 
 #include "engine/ModelLoader.h"
@@ -29,14 +30,14 @@ TEST(DmSquat, RunsZeroToNinetyAndBackTrackingWithPfContact) {
     const ActivityResult r = squat.run(knee);
     ASSERT_TRUE(r.ok) << r.failure;
     const auto t = r.table.column("time_s"), flex = r.table.column("flexion_deg");
-    const auto target = r.table.column("target_flexion_deg"), feasible = r.table.column("sharing_feasible");
+    const auto feasible = r.table.column("sharing_feasible");
     const auto pf = r.table.column("pf_contact_total_N"), tilt = r.table.column("patella_tilt_deg");
     const auto boi = r.table.column("boi"), muscle = r.table.column("muscle_force_total_N");
     const double half_s = std::abs(squat.settings().to - squat.settings().from) / squat.settings().speed;
     ASSERT_GT(t.back(), 2 * half_s);  // the whole cycle was sampled
-    double worst = 0, deepest = 0, muscleAtDeepest = 0;
+    const double worst = test::largestTrackingErrorDeg(r);
+    double deepest = 0, muscleAtDeepest = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
-        worst = std::max(worst, std::abs(flex[i] - target[i]));
         EXPECT_EQ(feasible[i], 1.0) << "t " << t[i];
         EXPECT_GT(pf[i], 1.0) << "t " << t[i];  // PF contact kept
         EXPECT_LT(std::abs(tilt[i]), 30.0) << "t " << t[i];

@@ -5,6 +5,7 @@
 #include "engine/Units.h"
 #include "knee/KneeModel.h"
 #include "knee/QuasiStaticSweep.h"
+#include "knee/Squat.h"
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,19 @@ ActivityResult runSweep(ModelDescription d, double from_deg, double to_deg, doub
     KneeModel knee(d);
     QuasiStaticSweep sweep(d.sweep, freeTibia);
     return sweep.run(knee);
+}
+
+ActivityResult runSquat(const ModelDescription& d) {
+    KneeModel knee(d);
+    Squat squat(d);
+    return squat.run(knee);
+}
+
+double largestTrackingErrorDeg(const ActivityResult& r) {
+    const auto flex = r.table.column("flexion_deg"), target = r.table.column("target_flexion_deg");
+    double worst = 0;
+    for (std::size_t i = 0; i < flex.size(); ++i) worst = std::max(worst, std::abs(flex[i] - target[i]));
+    return worst;
 }
 
 void expectConvergedInTheGroove(const ActivityResult& r) {

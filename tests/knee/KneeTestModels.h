@@ -23,6 +23,11 @@ ActivityResult runSweep(ModelDescription d, double from_deg, double to_deg, doub
 // Every row of a sweep converged (residual <= 1e-6 N) with the patella pressing on the femoral component (> 1 N)
 // and in the groove: |tilt| < 20 deg, |shift| < 10 mm, 0.3 < BOI < 0.7 (gtest failures name the row).
 void expectConvergedInTheGroove(const ActivityResult& sweep);
+
+// The model's squat (activity settings from `d`, the default rig) on a knee built from `d`.
+ActivityResult runSquat(const ModelDescription& d);
+// Largest |flexion_deg - target_flexion_deg| over the rows of a tracking activity's table (deg).
+double largestTrackingErrorDeg(const ActivityResult& r);
 // Every row of a sweep of a symmetric knee: |tilt|, |spin| <= angle_deg, |shift| <= shift_mm, |BOI - 0.5| <= boi
 // (gtest failures name the row).
 void expectSymmetricTracking(const ActivityResult& sweep, double angle_deg, double shift_mm, double boi);

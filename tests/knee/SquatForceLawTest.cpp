@@ -27,9 +27,7 @@ ActivityResult shortSquat(ModelDescription d) {
     d.activity.stop_on_lift_off = false;
     d.sweep.flexion_from = 0;
     d.sweep.flexion_to = units::deg(10);
-    KneeModel knee(d);
-    Squat squat(d);
-    return squat.run(knee);
+    return test::runSquat(d);
 }
 
 // Largest |force - a F_max| / F_max over the samples and bundles.
@@ -79,13 +77,9 @@ TEST(SquatForceLaw, ThelenBundlesTrackAShortSquat) {
     const ModelDescription thelen = parseModel(t, "thelen.yaml", test::dataDir() + "/models");
     const ActivityResult r = shortSquat(thelen);
     ASSERT_TRUE(r.ok) << r.failure;
-    const auto flex = r.table.column("flexion_deg"), target = r.table.column("target_flexion_deg");
     const auto feasible = r.table.column("sharing_feasible");
-    double worst = 0;
-    for (std::size_t i = 0; i < flex.size(); ++i) {
-        worst = std::max(worst, std::abs(flex[i] - target[i]));
-        EXPECT_EQ(feasible[i], 1.0) << "row " << i;
-    }
+    for (std::size_t i = 0; i < feasible.size(); ++i) EXPECT_EQ(feasible[i], 1.0) << "row " << i;
+    const double worst = test::largestTrackingErrorDeg(r);
     std::printf("Thelen bundles, squat 0-10-0: largest tracking error %.3f deg\n", worst);
     EXPECT_LT(worst, 1.0);
     // The curves are in use: forces depart from a F_max (the fibres sit near 0.75 optimal lengths, where f_L < 1).

@@ -93,17 +93,14 @@ TEST(Squat, TracksZeroToNinetyAndBack) {
     ModelDescription d = test::defaultModel();
     d.activity.speed = units::deg(45);
     d.activity.stop_on_lift_off = false;
-    KneeModel knee(d);
-    Squat squat(d);
-    const ActivityResult r = squat.run(knee);
+    const ActivityResult r = test::runSquat(d);
     ASSERT_TRUE(r.ok) << r.failure;
     const auto t = r.table.column("time_s"), flex = r.table.column("flexion_deg");
-    const auto target = r.table.column("target_flexion_deg"), feasible = r.table.column("sharing_feasible");
-    const auto muscle = r.table.column("muscle_force_total_N");
+    const auto feasible = r.table.column("sharing_feasible"), muscle = r.table.column("muscle_force_total_N");
     ASSERT_GT(t.back(), 2 * (90.0 / 45.0));  // the whole cycle was sampled
-    double worst = 0, deepest = 0, muscleAtDeepest = 0;
+    const double worst = test::largestTrackingErrorDeg(r);
+    double deepest = 0, muscleAtDeepest = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
-        worst = std::max(worst, std::abs(flex[i] - target[i]));
         EXPECT_EQ(feasible[i], 1.0) << "t " << t[i];
         if (flex[i] > deepest) {
             deepest = flex[i];
@@ -166,17 +163,15 @@ TEST(Squat, TracksWithTheBundlesAtQtax20) {
     d.activity.stop_on_lift_off = false;
     d.muscle_line_of_action.kind = MuscleLineOfAction::Kind::Qtax;
     d.muscle_line_of_action.qtax = units::deg(20);
-    KneeModel knee(d);
-    Squat squat(d);
-    const ActivityResult r = squat.run(knee);
+    const ActivityResult r = test::runSquat(d);
     ASSERT_TRUE(r.ok) << r.failure;
     const auto t = r.table.column("time_s"), flex = r.table.column("flexion_deg");
     const auto target = r.table.column("target_flexion_deg"), feasible = r.table.column("sharing_feasible");
     ASSERT_GT(t.back(), 2 * (90.0 / 45.0));
     ASSERT_NEAR(t[1], 0.01, 1e-12);
-    double worst = 0, deepest = 0;
+    const double worst = test::largestTrackingErrorDeg(r);
+    double deepest = 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
-        worst = std::max(worst, std::abs(flex[i] - target[i]));
         deepest = std::max(deepest, flex[i]);
         EXPECT_EQ(feasible[i], 1.0) << "t " << t[i];
     }
