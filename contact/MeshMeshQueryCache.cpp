@@ -222,6 +222,27 @@ int buildNode(TargetBvh& bvh, int first, int count) {
         return index;
     }
     const int half = count / 2;
+    // Split at the median of the triangle centres along the longest axis of their bounds (a spatial median: the
+    // Morton order's halves can be two separated clusters whose box covers the space between them).
+    Vec3 clo(SimTK::Infinity), chi(-SimTK::Infinity);
+    auto centre = [&](int t) {
+        const MeshScene::Triangle& T = bvh.scene->triangle(t);
+        return (T.a + T.b + T.c) / 3.0;
+    };
+    for (int i = first; i < first + count; ++i) {
+        const Vec3 c = centre(bvh.order[i]);
+        for (int k = 0; k < 3; ++k) {
+            clo[k] = std::min(clo[k], c[k]);
+            chi[k] = std::max(chi[k], c[k]);
+        }
+    }
+    const Vec3 ext = chi - clo;
+    const int axis = ext[0] >= ext[1] && ext[0] >= ext[2] ? 0 : (ext[1] >= ext[2] ? 1 : 2);
+    std::nth_element(bvh.order.begin() + first, bvh.order.begin() + first + half, bvh.order.begin() + first + count,
+                     [&](int x, int y) {
+                         const double cx = centre(x)[axis], cy = centre(y)[axis];
+                         return cx != cy ? cx < cy : x < y;
+                     });
     buildNode(bvh, first, half);
     const int right = buildNode(bvh, first + half, count - half);
     bvh.nodes[index].right = right;
@@ -296,14 +317,20 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     const Transform X_TC_anchor = cache.anchors[a].X_TC;  // the lists are built at the anchor's pose
     const int n = static_cast<int>(cd.order.size());
     const int begin = b * cache.blockSize, end = std::min(n, begin + cache.blockSize);
+    // How far beyond the margin to look: a block that had no entries looks up to the far margin for the
+    // nearest unlisted triangle, so that it stays valid for as long as it is clear (see validFor below).
+    const bool wasEmpty = blk.near && blk.entries.empty();
+    const TargetBvh& bvh = cache.bvh;
+    const double reach = cache.margin + kSlack;  // listed: gap <= reach
+    double search = wasEmpty ? cache.farMargin : cache.margin;
     blk.start.resize(end - begin + 1);
     blk.entries.clear();
-    const TargetBvh& bvh = cache.bvh;
-    const double reach = cache.margin + kSlack;
     // The block's segments' bounds in T: a block with no target leaf near them has no candidates at all.
     Vec3 hullLo, hullHi;
     movedBox(X_TC_anchor, cache.hullLo_C[b], cache.hullHi_C[b], hullLo, hullHi);
-    const bool anyNear = bvh.anyLeafOverlaps(hullLo, hullHi, reach + kSlack);
+    const bool anyNear = bvh.anyLeafOverlaps(hullLo, hullHi, search + 2 * kSlack);
+    // Smallest gap bound of the triangles found within `search` but not listed (gap > reach).
+    double nextGap = SimTK::Infinity;
     const RigidMap map_TC(X_TC_anchor);
     for (int i = begin; i < end; ++i) {
         blk.start[i - begin] = static_cast<int>(blk.entries.size());
@@ -314,13 +341,15 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
         const auto first = blk.entries.size();
         // Descend the BVH along the segment: a node's box contains its children's, so a grown box the segment
         // misses (the same slab test, monotone in the bounds) prunes exactly the leaves a flat scan would skip.
+        // The search radius shrinks to the nearest unlisted gap found so far (never below the margin): only
+        // the block's smallest unlisted gap is needed.
         int stack[64];
         int top = 0;
         stack[top++] = 0;
         while (top > 0) {
             const int ni = stack[--top];
             const TargetBvh::Node& node = bvh.nodes[ni];
-            if (!segmentMeetsBox(seg, node.lo, node.hi, reach + kSlack)) continue;
+            if (!segmentMeetsBox(seg, node.lo, node.hi, search + 2 * kSlack)) continue;
             if (node.count == 0) {
                 stack[top++] = node.right;
                 stack[top++] = ni + 1;
@@ -329,9 +358,14 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
             for (int j = node.first; j < node.first + node.count; ++j) {
                 const int k = bvh.order[j];
                 const RayTargetTriangle& T = bvh.tri[k];
-                if (T.n == Vec3(0) || !segmentMeetsPrism(T, o, dir, cache.lo, cache.hi, reach + kSlack)) continue;
+                if (T.n == Vec3(0) || !segmentMeetsPrism(T, o, dir, cache.lo, cache.hi, search + 2 * kSlack)) continue;
                 const double gap = segmentTriangleGap(T, o, dir, cache.lo, cache.hi);
-                if (gap <= reach) blk.entries.push_back({k, roundedDown(std::max(0.0, gap - kSlack))});
+                if (gap <= reach) {
+                    blk.entries.push_back({k, roundedDown(std::max(0.0, gap - kSlack))});
+                } else if (gap < nextGap) {
+                    nextGap = gap;
+                    search = std::max(cache.margin, std::min(search, nextGap));
+                }
             }
         }
         std::sort(blk.entries.begin() + first, blk.entries.end(),
@@ -342,11 +376,14 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     blk.start[end - begin] = static_cast<int>(blk.entries.size());
     blk.minGap = SimTK::Infinity;
     for (const MeshRayCache::Entry& e : blk.entries) blk.minGap = std::min(blk.minGap, e.gap);
-    // Valid while the segments move by less than the margin; a block without entries also while they move by
-    // less than the distance from their bounds to the nearest target leaf box (capped at the far margin).
-    blk.validFor = cache.margin;
-    if (blk.entries.empty()) {
-        blk.validFor = std::max(cache.margin, bvh.boxClearance(hullLo, hullHi, cache.farMargin) - kSlack);
+    // Valid while the segments move by less than the smallest gap bound of an unlisted triangle: every
+    // triangle not listed either was found with a gap above nextGap or lies farther than `search` (its box,
+    // grown by search, misses the segment). Both exceed the margin. A block with no target leaf box within
+    // `search` of its bounds: while they move by less than their distance to the nearest leaf box (capped at
+    // the far margin).
+    blk.validFor = std::max(cache.margin, std::min(search, nextGap - kSlack));
+    if (!anyNear) {
+        blk.validFor = std::max(search, bvh.boxClearance(hullLo, hullHi, cache.farMargin) - kSlack);
     }
     blk.near = true;
     ++cache.blockRebuilds;

@@ -6,7 +6,10 @@
 // If the relative pose moves from the anchor X0 to X1 and every point of the casting block's segments moves by at
 // most delta < margin, a target triangle k that the new segment hits lies within delta of the old segment, so its
 // recorded gap lower bound (see segmentTriangleGap) is <= delta, and k is in the list and gets tested. Triangles
-// outside every list (gap > margin at the anchor) cannot be hit. Blocks with no target triangle within far_margin
+// outside every list (gap > margin at the anchor) cannot be hit. More generally a block's lists hold while its
+// segments move by less than the smallest gap bound of any triangle left out of them (validFor): a rebuild that
+// looks beyond the margin (a block that had no entries looks up to far_margin) keeps a clear block valid for as
+// long as it stays clear instead of for one margin. Blocks with no target triangle within far_margin
 // at the classification pose get no lists at all while the whole casting mesh has moved by less than far_margin.
 // The answer for each ray is the nearest accepted hit among all target triangles (ties: the lower index), so it
 // does not depend on which superset of candidates was tested: a warm cache and a cold one give identical bits.
@@ -83,7 +86,8 @@ inline bool exactRayHit(const RayTargetTriangle& T, const SimTK::Vec3& o, const 
 double segmentTriangleGap(const RayTargetTriangle& T, const SimTK::Vec3& o, const SimTK::Vec3& dir, double lo,
                           double hi);
 
-// A bounding volume hierarchy over a target mesh's triangles (axis-aligned boxes of their vertices, frame T).
+// A bounding volume hierarchy over a target mesh's triangles (axis-aligned boxes of their vertices, frame T),
+// built top-down by splitting each node's triangles at the median of their centres along the longest axis.
 struct TargetBvh {
     struct Node {
         SimTK::Vec3 lo, hi;
@@ -130,6 +134,7 @@ struct MeshRayCache {
         int anchor = -1;             // index into anchors
         float minGap = 0;            // smallest gap of its entries (+inf if none), rounded down
         double validFor = 0;         // m: the lists hold while the block's segments move by less than this
+                                     // (>= the margin: the smallest gap bound of a triangle not listed)
         std::vector<int> start;      // per triangle of the block: entries[start[i], start[i + 1])
         std::vector<Entry> entries;  // per triangle sorted by (gap, target)
     };

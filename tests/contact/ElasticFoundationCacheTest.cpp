@@ -71,6 +71,60 @@ TEST(ElasticFoundationCache, GapIsALowerBoundOfTheSegmentTriangleDistance) {
     EXPECT_GT(crossing, 20);  // the crossing branch was exercised
 }
 
+// The target BVH (split at the median of the centres along the longest axis): every triangle in exactly one
+// leaf, each leaf's box contains its triangles' vertices, each inner node's box contains its children's, and the
+// halves are spatially separated along the split axis (no centre of the left half beyond one of the right).
+TEST(ElasticFoundationCache, TargetBvhCoversEveryTriangleOnceInNestedBoxes) {
+    const MeshScene scene(makeFemoralComponent(FemoralComponentParams()));
+    MeshCullData cull;
+    prepareCullData(scene, true, cull);
+    TargetBvh bvh;
+    bvh.build(scene, cull.order);
+    std::vector<int> seen(scene.triangleCount(), 0);
+    auto inside = [](const Vec3& p, const Vec3& lo, const Vec3& hi) {
+        for (int k = 0; k < 3; ++k) {
+            if (p[k] < lo[k] || p[k] > hi[k]) return false;
+        }
+        return true;
+    };
+    for (const TargetBvh::Node& node : bvh.nodes) {
+        if (node.count > 0) {
+            for (int j = node.first; j < node.first + node.count; ++j) {
+                const MeshScene::Triangle& T = scene.triangle(bvh.order[j]);
+                ++seen[bvh.order[j]];
+                for (const Vec3* v : {&T.a, &T.b, &T.c}) ASSERT_TRUE(inside(*v, node.lo, node.hi));
+            }
+            continue;
+        }
+        const TargetBvh::Node& left = *(&node + 1);
+        const TargetBvh::Node& right = bvh.nodes[node.right];
+        for (const TargetBvh::Node* child : {&left, &right}) {
+            ASSERT_TRUE(inside(child->lo, node.lo, node.hi));
+            ASSERT_TRUE(inside(child->hi, node.lo, node.hi));
+        }
+    }
+    for (int t = 0; t < scene.triangleCount(); ++t) ASSERT_EQ(seen[t], 1) << t;
+    // The root's split: the largest centre coordinate of the left half along the longest axis is at most the
+    // smallest of the right half.
+    const TargetBvh::Node& root = bvh.nodes[0];
+    ASSERT_EQ(root.count, 0);
+    const int half = scene.triangleCount() / 2;
+    Vec3 clo(SimTK::Infinity), chi(-SimTK::Infinity);
+    auto centre = [&](int t) { return (scene.triangle(t).a + scene.triangle(t).b + scene.triangle(t).c) / 3.0; };
+    for (int t = 0; t < scene.triangleCount(); ++t) {
+        for (int k = 0; k < 3; ++k) {
+            clo[k] = std::min(clo[k], centre(t)[k]);
+            chi[k] = std::max(chi[k], centre(t)[k]);
+        }
+    }
+    const Vec3 ext = chi - clo;
+    const int axis = ext[0] >= ext[1] && ext[0] >= ext[2] ? 0 : (ext[1] >= ext[2] ? 1 : 2);
+    double leftMax = -SimTK::Infinity, rightMin = SimTK::Infinity;
+    for (int j = 0; j < half; ++j) leftMax = std::max(leftMax, centre(bvh.order[j])[axis]);
+    for (int j = half; j < scene.triangleCount(); ++j) rightMin = std::min(rightMin, centre(bvh.order[j])[axis]);
+    EXPECT_LE(leftMax, rightMin);
+}
+
 // The built-in femoral component (target) and insert (casting), the insert 0.5 mm above the femur's lowest vertex.
 struct Implant {
     std::shared_ptr<const MeshScene> femur, insert;
@@ -182,6 +236,57 @@ TEST(ElasticFoundationCache, WarmEqualsColdBitForBitOverPosesWithJumps) {
                 poses.size(), warm.cache.blockRebuilds, warmTiny.cache.blockRebuilds,
                 warmLarge.cache.blockRebuilds, warm.cache.classifications, warm.cache.predictedRebuilds,
                 warmTiny.cache.predictedRebuilds, warmLarge.cache.predictedRebuilds);
+}
+
+// A block with no candidates is rebuilt with a search out to the far margin and then keeps its (empty) lists while
+// its segments move by less than the smallest gap it found (MeshMeshQueryCache.h). Warm == cold bit for bit while
+// the insert slides into contact from 2 mm clear in small steps (so that blocks come near while their extended
+// validity runs), and no list is rebuilt while the insert moves away from the femur by less than its clearance.
+TEST(ElasticFoundationCache, ClearBlocksStayValidWhileClearAndWarmEqualsColdSlidingIntoContact) {
+    const Implant& c = implant();
+    ElasticFoundationOptions opt;  // margin 0.3 mm, far margin 2 mm
+    auto pose = [&](double down, double forward, double angle) {
+        return Transform(Rotation(angle, SimTK::ZAxis), c.nominal + Vec3(forward, -down, 0));
+    };
+    MeshOverlapWorkspace warm;
+    EfContactResult rWarm;
+    int inContact = 0;
+    // From 2.5 mm below the nominal pose (2 mm clear of the femur's lowest vertex) to the nominal one (0.5 mm
+    // overlap) in 60 steps, sliding 2.4 mm forward and turning 3 deg on the way.
+    for (int k = 0; k <= 60; ++k) {
+        const double f = k / 60.0;
+        const Transform X = pose(2.5e-3 * (1 - f), 2.4e-3 * f, SimTK::convertDegreesToRadians(3.0) * f);
+        MeshOverlapWorkspace cold;
+        EfContactResult rCold;
+        evaluateElasticFoundation(*c.insert, *c.femur, X, Transform(), opt, cold, rCold);
+        evaluateElasticFoundation(*c.insert, *c.femur, X, Transform(), opt, warm, rWarm);
+        expectSameOverlaps(warm, cold, k);
+        expectSameResult(rWarm, rCold, k);
+        if (!rCold.triangles.empty()) ++inContact;
+    }
+    EXPECT_GE(inContact, 10);
+    EXPECT_LE(inContact, 55);  // the approach started clear
+
+    // Moving away: 1 mm clear, then 0.6 mm farther (the near blocks, all without candidates, are rebuilt with the
+    // far search and find gaps of about 1.6 mm or more), then 1 mm farther in 0.1 mm steps. With lists valid for
+    // one margin (0.3 mm), as before this search, most near blocks would be rebuilt on the way (221 rebuilds of
+    // 184 near blocks, measured with the search disabled); here only blocks with a nearer triangle are (32).
+    MeshOverlapWorkspace away;
+    EfContactResult rAway;
+    evaluateElasticFoundation(*c.insert, *c.femur, pose(1.5e-3, 0, 0), Transform(), opt, away, rAway);
+    evaluateElasticFoundation(*c.insert, *c.femur, pose(2.1e-3, 0, 0), Transform(), opt, away, rAway);
+    const long long rebuilt = away.cache.blockRebuilds;
+    const int nearBlocks = away.cache.lastNearBlocks;
+    EXPECT_GT(nearBlocks, 50);
+    for (int k = 1; k <= 10; ++k) {
+        evaluateElasticFoundation(*c.insert, *c.femur, pose(2.1e-3 + 1e-4 * k, 0, 0), Transform(), opt, away, rAway);
+        EXPECT_TRUE(away.overlaps.empty());
+    }
+    const long long retreatRebuilds = away.cache.blockRebuilds - rebuilt;
+    std::printf("near blocks %d; list rebuilds while moving 1 mm away from 1.6 mm clear: %lld\n", nearBlocks,
+                retreatRebuilds);
+    EXPECT_LT(retreatRebuilds, nearBlocks / 4);
+    EXPECT_EQ(away.cache.classifications, 1);
 }
 
 // The cached exact cast against the Embree-ray reference (float ray traversal choosing the hit triangle, depth
