@@ -97,6 +97,12 @@ double BundleForce::calcTension(const SimTK::State& state) const {
 
 void BundleForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                             SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
+    if (!path_.segmentWrap()) {  // one pass, each body's kinematics fetched once
+        path_.applyStraightTension(matter_, state, damping_ != 0,
+                                   [this](double length, double speed) { return tensionAt(length, speed); },
+                                   bodyForces);
+        return;
+    }
     path_.applyTension(matter_, state, calcTension(state), bodyForces);
 }
 

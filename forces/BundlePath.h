@@ -7,6 +7,7 @@
 
 #include <Simbody.h>
 
+#include <functional>
 #include <optional>
 
 #include <utility>
@@ -62,6 +63,15 @@ public:
     // each other, so a via point receives the resultant of its two segments. Zero-length segments are skipped.
     void applyTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state, double tension,
                       SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
+
+    // A path without a wrap, in one pass: its length (m) and, if withSpeed, its lengthening speed (m/s, else 0),
+    // then the forces of tension = tensionOf(length, speed) (N) added to bodyForces as applyTension does, with each
+    // distinct body's transform and velocity fetched from the state once. Returns the tension. The separate calls
+    // fetch them once per station and call (the cost of a force evaluation with many bundles). Throws
+    // std::logic_error on a path with a wrap.
+    double applyStraightTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
+                                bool withSpeed, const std::function<double(double, double)>& tensionOf,
+                                SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
 
 private:
     std::vector<Station> points_B_;

@@ -86,5 +86,47 @@ TEST(BundlePath, NeedsTwoPoints) {
     EXPECT_ANY_THROW(BundlePath({{GroundIndex, Vec3(0)}}));
 }
 
+// The one-pass straight path (BundleForce's force evaluation) against the separate calls: the law receives the
+// same length and lengthening speed, and the body forces are the same, bit for bit, with a via point on ground, two
+// consecutive points on one body (their pair cancels) and a zero-length segment.
+TEST(BundlePath, OnePassStraightTensionEqualsTheSeparateCalls) {
+    TwoFreeBodies m;
+    const MobilizedBodyIndex A = m.a.getMobilizedBodyIndex(), B = m.b.getMobilizedBodyIndex();
+    const BundlePath path({{A, Vec3(0.01, 0.02, -0.03)},
+                           {A, Vec3(0.03, -0.01, 0.0)},
+                           {GroundIndex, Vec3(0.0, 0.05, 0.02)},
+                           {GroundIndex, Vec3(0.0, 0.05, 0.02)},
+                           {B, Vec3(-0.02, 0.01, 0.04)}});
+    const double length = path.calcLength(m.matter, m.state), speed = path.calcLengtheningSpeed(m.matter, m.state);
+    for (const bool withSpeed : {false, true}) {
+        double seenLength = -1, seenSpeed = -1;
+        auto law = [&](double l, double v) {
+            seenLength = l;
+            seenSpeed = v;
+            return 1000 * l + 50 * v;
+        };
+        Vector_<SpatialVec> onePass(m.matter.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
+        const double tension = path.applyStraightTension(m.matter, m.state, withSpeed, law, onePass);
+        EXPECT_EQ(seenLength, length);
+        EXPECT_EQ(seenSpeed, withSpeed ? speed : 0.0);
+        EXPECT_EQ(tension, 1000 * length + (withSpeed ? 50 * speed : 0.0));
+        Vector_<SpatialVec> separate(m.matter.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
+        path.applyTension(m.matter, m.state, tension, separate);
+        for (int b = 0; b < m.matter.getNumBodies(); ++b) {
+            for (int k = 0; k < 2; ++k) {
+                for (int i = 0; i < 3; ++i) EXPECT_EQ(onePass[b][k][i], separate[b][k][i]) << b << " " << k << " " << i;
+            }
+        }
+    }
+    // Zero tension adds nothing; a wrapping path is refused.
+    Vector_<SpatialVec> none(m.matter.getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
+    path.applyStraightTension(m.matter, m.state, true, [](double, double) { return 0.0; }, none);
+    for (int b = 0; b < m.matter.getNumBodies(); ++b) EXPECT_EQ(none[b], SpatialVec(Vec3(0), Vec3(0)));
+    const BundlePath wrapped({{A, Vec3(0.01, 0.02, -0.03)}, {B, Vec3(-0.02, 0.01, 0.04)}},
+                             BundleWrap{GroundIndex, WrapCylinder{Vec3(0), Vec3(0, 0, 1), 0.01}});
+    EXPECT_THROW(wrapped.applyStraightTension(m.matter, m.state, true, [](double, double) { return 1.0; }, none),
+                 std::logic_error);
+}
+
 }  // namespace
 }  // namespace trochlea
