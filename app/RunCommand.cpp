@@ -119,9 +119,12 @@ int runCommand(const std::vector<std::string>& args) {
         std::filesystem::create_directories(out);
         const std::string csv = (std::filesystem::path(out) / "results.csv").string();
         result.table.addComment("model file: " + std::filesystem::absolute(model).string());
-        if (!result.ok)  // the reason in the file too; the rows so far follow, the last one the last state sampled
+        if (!result.ok) {  // the reason in the file too; the rows so far follow, the last one the last state sampled
             result.table.addComment("status: failed: " + result.failure + " (the last row is the last sample: its "
                                     "tibia and patella coordinates are the state there)");
+            if (!result.failure_state.empty())
+                result.table.addComment("state at failure (between samples, in no row): " + result.failure_state);
+        }
         result.table.write(csv);
         printSummary(result.table);
         const double build_s = std::chrono::duration<double>(t1 - t0).count();

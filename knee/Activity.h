@@ -17,6 +17,10 @@ struct ActivityResult {
     CsvTable table{{}};
     bool ok = true;
     std::string failure;  // one line, when !ok; the table holds the rows up to the failure
+    // When a dynamic run stopped inside the integrator (its failure, or the time limit): the last state it reached
+    // (time, tibia and patella pose in file units, deg and mm), one line, since no row need hold it; empty when
+    // the run stopped at a sample, whose row is the state.
+    std::string failure_state;
 };
 
 class Activity {

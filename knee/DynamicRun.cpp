@@ -17,6 +17,21 @@ std::string at(double t, double flexion_deg) {
     return buf;
 }
 
+// The knee's pose (tibia and patella in the femur frame, Grood & Suntay angles in deg, origins in mm), one line.
+std::string poseLine(const KneeModel& knee) {
+    const TibiaPose tp = knee.tibiaPose();
+    const PatellaPose pp = knee.patellaPose();
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "t = %.6f s; tibia flexion %.4f, adduction %.4f, internal rotation %.4f deg, origin [%.4f, %.4f, "
+                  "%.4f] mm; patella flexion %.4f, spin %.4f, tilt %.4f deg, origin [%.4f, %.4f, %.4f] mm",
+                  knee.state().getTime(), units::toDeg(tp.flexion), units::toDeg(tp.adduction),
+                  units::toDeg(tp.internal_rotation), units::toMm(tp.p_FT[0]), units::toMm(tp.p_FT[1]),
+                  units::toMm(tp.p_FT[2]), units::toDeg(pp.flexion), units::toDeg(pp.spin), units::toDeg(pp.tilt),
+                  units::toMm(pp.p_FP[0]), units::toMm(pp.p_FP[1]), units::toMm(pp.p_FP[2]));
+    return buf;
+}
+
 // The fault a sample shows, or an empty string.
 std::string faultOf(const KneeRecorder& rec, const std::vector<double>& row, const DynamicRunSettings& s) {
     const double boi = rec.value(row, "boi");
@@ -126,6 +141,7 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
                         knee.setState(ts.getState());
                         result.ok = false;
                         result.failure = "time limit reached " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion));
+                        result.failure_state = poseLine(knee);
                         return;
                     }
                     const SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(t);
@@ -135,6 +151,7 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
                         result.failure = "the integrator stopped " +
                                          at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) + " (" +
                                          integ.getTerminationReasonString(integ.getTerminationReason()) + ")";
+                        result.failure_state = poseLine(knee);
                         return;
                     }
                 }
@@ -151,6 +168,7 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
                 if (what.size() > 200) what = what.substr(0, 200) + "...";
                 result.failure = "the integrator failed " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) +
                                  ": " + what;
+                result.failure_state = poseLine(knee);
                 return;
             }
             knee.setState(ts.getState());

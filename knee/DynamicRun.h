@@ -57,7 +57,8 @@ std::vector<double> sampleTimes(const DynamicRunSettings& settings);
 // result.table (which must come from recorder.makeTable; row 0 carries startReport's eq_* values). Stops with result.ok = false and a one-line reason
 // naming the time, flexion and what happened on an integrator failure, a non-finite output, a dislocating
 // patella, (when enabled) a condyle lifting off or (with a target) a flexion that left its target by more than
-// max_tracking_error; the rows so far stay, the knee is left at the last state.
+// max_tracking_error; the rows so far stay, the knee is left at the last state. A stop inside the integrator (its
+// failure or the time limit) also sets result.failure_state: the pose where it stopped, which no row need hold.
 void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const DynamicRunSettings& settings,
                         const EquilibriumReport& startReport, ActivityResult& result);
 

@@ -67,6 +67,8 @@ CaseOutcome runCase(const Study& study, const StudyCase& c, const StudyRunOption
         } else {
             out.failure = firstLine(result.failure);
             result.table.addComment("status: failed: " + out.failure);
+            if (!result.failure_state.empty())
+                result.table.addComment("state at failure (between samples, in no row): " + result.failure_state);
             result.table.write(failed_csv);
         }
     } catch (const std::exception& e) {

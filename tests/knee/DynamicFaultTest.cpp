@@ -81,6 +81,7 @@ TEST(DynamicFaults, LateralQuadricepsPullDislocatesThePatellaInPassiveFlexion) {
     const ActivityResult r = passiveFlexion(d, 20, 90, 40);
     ASSERT_FALSE(r.ok);
     EXPECT_NE(r.failure.find("the patella dislocates laterally (BOI"), std::string::npos) << r.failure;
+    EXPECT_TRUE(r.failure_state.empty()) << "seen at a sample, whose row is the state: " << r.failure_state;
     expectMessageNamesTheLastRow(r);
     const std::size_t last = r.table.rows().size() - 1;
     ASSERT_GT(last, 5u) << "the patella should dislocate during the motion, not at its start";
@@ -163,6 +164,18 @@ TEST(DynamicFaults, AGrindingRunStopsAtItsTimeLimit) {
     EXPECT_NE(r.failure.find(" s, flexion "), std::string::npos) << r.failure;
     EXPECT_LT(wall_s, 20.0);
     ASSERT_GE(r.table.rows().size(), 1u);  // the start
+    // The state where it stopped, between samples (no row holds it): at or after the last row, the same flexion
+    // as the message, and the patella's pose.
+    double tStop = -1, flexStop = -1, flexMessage = -2, tMessage = -2;
+    ASSERT_EQ(std::sscanf(r.failure_state.c_str(), "t = %lf s; tibia flexion %lf", &tStop, &flexStop), 2)
+        << r.failure_state;
+    ASSERT_EQ(std::sscanf(r.failure.c_str(), "time limit reached at t = %lf s, flexion %lf", &tMessage, &flexMessage),
+              2)
+        << r.failure;
+    EXPECT_NEAR(tStop, tMessage, 5e-4);
+    EXPECT_NEAR(flexStop, flexMessage, 5e-3);
+    EXPECT_GE(tStop, r.table.rows().back()[r.table.columnIndex("time_s")]);
+    EXPECT_NE(r.failure_state.find("; patella flexion "), std::string::npos) << r.failure_state;
     for (const auto& row : r.table.rows()) {
         EXPECT_LT(row[r.table.columnIndex("time_s")], 1.0);
         for (const char* c : {"flexion_deg", "patella_tilt_deg", "boi", "pf_contact_total_N"})
@@ -185,6 +198,14 @@ TEST(DynamicFaults, AnIntegratorThatGivesUpStopsTheRunWithItsReason) {
     ASSERT_EQ(r.table.rows().size(), 1u);
     for (const char* c : {"time_s", "flexion_deg", "patella_tilt_deg", "boi", "pf_contact_total_N"})
         EXPECT_TRUE(std::isfinite(cell(r, 0, c))) << c;
+    // The state it stopped in is the start's: the row's tilt, to the 4 decimals of the line.
+    double tStop = -1, tilt = 99;
+    ASSERT_EQ(std::sscanf(r.failure_state.c_str(), "t = %lf s;", &tStop), 1) << r.failure_state;
+    EXPECT_EQ(tStop, 0.0);
+    const auto at = r.failure_state.find("tilt ");
+    ASSERT_NE(at, std::string::npos) << r.failure_state;
+    ASSERT_EQ(std::sscanf(r.failure_state.c_str() + at, "tilt %lf", &tilt), 1);
+    EXPECT_NEAR(tilt, cell(r, 0, "patella_tilt_deg"), 1e-4);
 }
 
 // A quadriceps pulling along a fixed direction 35 deg anterior of the femoral axis (no wrap) holds the patella in
