@@ -2,6 +2,7 @@
 
 #include "engine/Error.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -52,8 +53,10 @@ void CsvTable::write(const std::string& path) const {
                 if (std::isnan(r[i])) {
                     out << "nan";
                 } else {
-                    std::snprintf(buf, sizeof buf, "%.17g", r[i]);
-                    out << buf;
+                    // The shortest text that reads back as the same double (round trip exact, as %.17g, but
+                    // 0.03 rather than 0.029999999999999999, and faster).
+                    const auto res = std::to_chars(buf, buf + sizeof buf, r[i]);
+                    out.write(buf, res.ptr - buf);
                 }
             }
             out << '\n';
@@ -100,10 +103,17 @@ CsvTable readCsvTable(const std::string& path) {
             }
             std::size_t used = 0;
             double v = 0;
-            try {
-                v = std::stod(cell, &used);
-            } catch (const std::exception&) {
-                used = 0;
+            // from_chars reads every double written (sub-normals included, which stod rejects as out of range);
+            // stod still takes what it accepted before (a leading '+' or blanks).
+            const auto fc = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+            if (fc.ec == std::errc() && fc.ptr == cell.data() + cell.size()) {
+                used = cell.size();
+            } else {
+                try {
+                    v = std::stod(cell, &used);
+                } catch (const std::exception&) {
+                    used = 0;
+                }
             }
             if (used != cell.size())
                 throw InputError(path, lineNo, "", "column " + std::to_string(row.size() + 1) + ": '" + cell +

@@ -1,5 +1,5 @@
 // A table of named numeric columns with '#' header comment lines, written as CSV atomically (temp file + rename).
-// Column names carry their units (`pf_contact_total_N`); numbers are written with 17 significant digits.
+// Column names carry their units (`pf_contact_total_N`); numbers are written as the shortest text that reads back as the same double.
 #pragma once
 
 #include <string>

@@ -2,6 +2,7 @@
 
 #include "engine/Error.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -38,9 +39,9 @@ void writeTextCsv(const std::string& path, const std::vector<std::string>& comme
 
 std::string csvNumber(double v) {
     if (std::isnan(v)) return "nan";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    char buf[40];  // the shortest text that reads back as the same double (as engine/CsvTable's cells)
+    const auto res = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, res.ptr);
 }
 
 }  // namespace trochlea

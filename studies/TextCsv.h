@@ -11,7 +11,7 @@ namespace trochlea {
 void writeTextCsv(const std::string& path, const std::vector<std::string>& comments,
                   const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows);
 
-// A number with 17 significant digits (as CsvTable writes), "nan" for NaN.
+// A number as the shortest text that reads back as the same double (as CsvTable writes), "nan" for NaN.
 std::string csvNumber(double v);
 
 }  // namespace trochlea
