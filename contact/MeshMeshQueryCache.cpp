@@ -19,6 +19,9 @@ constexpr int kLeafSize = 4;
 // Absolute slack (m) added to every margin comparison: covers the rounding of positions (~1e-17 m), of the
 // motion bound and of the gap bounds (float storage is rounded down separately) and the edge tolerance.
 constexpr double kSlack = 1e-10;
+// Depth (m) at which each segment is cut into a near and a far part (MeshMeshQueryCache.h): a trade of the near
+// part's bounds against the far part's; it does not change the result.
+constexpr double kSplitDepth = 5e-3;
 
 bool boxesOverlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi, double grow) {
     for (int k = 0; k < 3; ++k) {
@@ -254,22 +257,31 @@ int buildNode(TargetBvh& bvh, int first, int count) {
 void prepareBlocks(const MeshCullData& cd, double lo, double hi, MeshRayCache& cache) {
     const int n = static_cast<int>(cd.order.size());
     cache.blockSize = cd.blockSize;
-    const int nb = (n + cd.blockSize - 1) / cd.blockSize;
+    const int rb = (n + cd.blockSize - 1) / cd.blockSize;
+    cache.rayBlocks = rb;
+    cache.parts = lo < kSplitDepth && kSplitDepth < hi ? 2 : 1;
+    cache.partLo[0] = lo;
+    cache.partHi[0] = cache.parts == 2 ? kSplitDepth : hi;
+    cache.partLo[1] = cache.partHi[0];
+    cache.partHi[1] = hi;
+    const int nb = cache.parts * rb;
     cache.hullLo_C.assign(nb, Vec3(SimTK::Infinity));
     cache.hullHi_C.assign(nb, Vec3(-SimTK::Infinity));
     cache.centre_C.assign(nb, Vec3(0));
     cache.radius.assign(nb, 0.0);
     Vec3 allLo(SimTK::Infinity), allHi(-SimTK::Infinity);
-    for (int i = 0; i < n; ++i) {
-        const int b = i / cd.blockSize, t = cd.order[i];
-        if (cd.normal_M[t] == Vec3(0)) continue;
-        for (double s : {lo, hi}) {
-            const Vec3 p = cd.centre_M[t] - s * cd.normal_M[t];
-            for (int k = 0; k < 3; ++k) {
-                cache.hullLo_C[b][k] = std::min(cache.hullLo_C[b][k], p[k]);
-                cache.hullHi_C[b][k] = std::max(cache.hullHi_C[b][k], p[k]);
-                allLo[k] = std::min(allLo[k], p[k]);
-                allHi[k] = std::max(allHi[k], p[k]);
+    for (int part = 0; part < cache.parts; ++part) {
+        for (int i = 0; i < n; ++i) {
+            const int b = part * rb + i / cd.blockSize, t = cd.order[i];
+            if (cd.normal_M[t] == Vec3(0)) continue;
+            for (double s : {cache.partLo[part], cache.partHi[part]}) {
+                const Vec3 p = cd.centre_M[t] - s * cd.normal_M[t];
+                for (int k = 0; k < 3; ++k) {
+                    cache.hullLo_C[b][k] = std::min(cache.hullLo_C[b][k], p[k]);
+                    cache.hullHi_C[b][k] = std::max(cache.hullHi_C[b][k], p[k]);
+                    allLo[k] = std::min(allLo[k], p[k]);
+                    allHi[k] = std::max(allHi[k], p[k]);
+                }
             }
         }
     }
@@ -316,7 +328,9 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     if (old >= 0) --cache.anchors[old].users;
     const Transform X_TC_anchor = cache.anchors[a].X_TC;  // the lists are built at the anchor's pose
     const int n = static_cast<int>(cd.order.size());
-    const int begin = b * cache.blockSize, end = std::min(n, begin + cache.blockSize);
+    const int part = b / cache.rayBlocks;
+    const double sLo = cache.partLo[part], sHi = cache.partHi[part];
+    const int begin = (b % cache.rayBlocks) * cache.blockSize, end = std::min(n, begin + cache.blockSize);
     // How far beyond the margin to look: a block that had no entries looks up to the far margin for the
     // nearest unlisted triangle, so that it stays valid for as long as it is clear (see validFor below).
     const bool wasEmpty = blk.near && blk.entries.empty();
@@ -331,13 +345,14 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     const bool anyNear = bvh.anyLeafOverlaps(hullLo, hullHi, search + 2 * kSlack);
     // Smallest gap bound of the triangles found within `search` but not listed (gap > reach).
     double nextGap = SimTK::Infinity;
+    long long nodeTests = 0, prismTests = 0, gapTests = 0;
     const RigidMap map_TC(X_TC_anchor);
     for (int i = begin; i < end; ++i) {
         blk.start[i - begin] = static_cast<int>(blk.entries.size());
         const int t = cd.order[i];
         if (cd.normal_M[t] == Vec3(0) || !anyNear) continue;
         const Vec3 o = map_TC.apply(cd.centre_M[t]), dir = -map_TC.rotate(cd.normal_M[t]);
-        const Segment seg(o, dir, cache.lo, cache.hi);
+        const Segment seg(o, dir, sLo, sHi);
         const auto first = blk.entries.size();
         // Descend the BVH along the segment: a node's box contains its children's, so a grown box the segment
         // misses (the same slab test, monotone in the bounds) prunes exactly the leaves a flat scan would skip.
@@ -349,6 +364,7 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
         while (top > 0) {
             const int ni = stack[--top];
             const TargetBvh::Node& node = bvh.nodes[ni];
+            ++nodeTests;
             if (!segmentMeetsBox(seg, node.lo, node.hi, search + 2 * kSlack)) continue;
             if (node.count == 0) {
                 stack[top++] = node.right;
@@ -358,8 +374,11 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
             for (int j = node.first; j < node.first + node.count; ++j) {
                 const int k = bvh.order[j];
                 const RayTargetTriangle& T = bvh.tri[k];
-                if (T.n == Vec3(0) || !segmentMeetsPrism(T, o, dir, cache.lo, cache.hi, search + 2 * kSlack)) continue;
-                const double gap = segmentTriangleGap(T, o, dir, cache.lo, cache.hi);
+                if (T.n == Vec3(0)) continue;
+                ++prismTests;
+                if (!segmentMeetsPrism(T, o, dir, sLo, sHi, search + 2 * kSlack)) continue;
+                ++gapTests;
+                const double gap = segmentTriangleGap(T, o, dir, sLo, sHi);
                 if (gap <= reach) {
                     blk.entries.push_back({k, roundedDown(std::max(0.0, gap - kSlack))});
                 } else if (gap < nextGap) {
@@ -387,6 +406,9 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     }
     blk.near = true;
     ++cache.blockRebuilds;
+    cache.nodeTests += nodeTests;
+    cache.prismTests += prismTests;
+    cache.gapTests += gapTests;
 }
 
 // Far/near classification of every block at X_TC: near blocks get lists (kept if they already had valid ones).
@@ -562,15 +584,17 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
     const int n = static_cast<int>(cd.order.size());
     const RigidMap map_TC(X_TC);
     int tested = 0, nearBlocks = 0, tests = 0;
-    for (int b = 0; b < static_cast<int>(cache.blocks.size()); ++b) {
+    // Brings block b's lists up to date for X_TC (rebuilt if its motion bound has reached validFor) and returns
+    // how far its entries need testing (the motion bound plus kSlack), or -1 if none of them needs it.
+    auto reachOf = [&](int b) -> double {
         MeshRayCache::Block& blk = cache.blocks[b];
-        if (!blk.near) continue;
+        if (!blk.near) return -1;
         ++nearBlocks;
         // Cheap first: the bound over the whole casting mesh; per block only where it decides something.
         const double allMoved = anchorMotion(X_TC, blk.anchor, cache).allMoved;
         double moved = allMoved;
         if (allMoved < blk.validFor) {
-            if (static_cast<double>(blk.minGap) > allMoved + kSlack) continue;  // valid, nothing to test
+            if (static_cast<double>(blk.minGap) > allMoved + kSlack) return -1;  // valid, nothing to test
             moved = blockMotion(X_TC, b, cache);
         } else {
             moved = blockMotion(X_TC, b, cache);
@@ -578,26 +602,50 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
                 rebuildBlock(cd, X_TC, b, cache);
                 moved = blockMotion(X_TC, b, cache);  // < 3/4 margin from a predicted anchor, else 0
             }
-            if (static_cast<double>(blk.minGap) > moved + kSlack) continue;
+            if (static_cast<double>(blk.minGap) > moved + kSlack) return -1;
         }
-        const double reach = moved + kSlack;  // test every entry whose gap bound is within the motion
-        const int begin = b * cache.blockSize, end = std::min(n, begin + cache.blockSize);
+        return moved + kSlack;  // test every entry whose gap bound is within the motion
+    };
+    for (int r = 0; r < cache.rayBlocks; ++r) {
+        // The parts of this casting block's segments that have entries to test, and how far.
+        const MeshRayCache::Block* part[2];
+        double reach[2];
+        int active = 0;
+        for (int p = 0; p < cache.parts; ++p) {
+            const int b = p * cache.rayBlocks + r;
+            const double rch = reachOf(b);
+            if (rch < 0) continue;
+            part[active] = &cache.blocks[b];
+            reach[active] = rch;
+            ++active;
+        }
+        if (active == 0) continue;
+        const int begin = r * cache.blockSize, end = std::min(n, begin + cache.blockSize);
         for (int i = begin; i < end; ++i) {
-            const int e0 = blk.start[i - begin], e1 = blk.start[i - begin + 1];
-            if (e0 == e1 || static_cast<double>(blk.entries[e0].gap) > reach) continue;
+            bool any = false;
+            for (int q = 0; q < active; ++q) {
+                const int e0 = part[q]->start[i - begin], e1 = part[q]->start[i - begin + 1];
+                if (e0 != e1 && static_cast<double>(part[q]->entries[e0].gap) <= reach[q]) any = true;
+            }
+            if (!any) continue;
             const Vec3 o = map_TC.apply(cd.centreOrdered_M[i]), dir = -map_TC.rotate(cd.normalOrdered_M[i]);
             ++tested;
+            // The nearest accepted hit over the whole depth range among both parts' candidates (a triangle in
+            // both is tested twice, with the same answer).
             int bestK = -1;
             double bestD = SimTK::Infinity;
-            for (int e = e0; e < e1; ++e) {
-                const MeshRayCache::Entry& en = blk.entries[e];
-                if (static_cast<double>(en.gap) > reach) break;  // sorted by gap
-                ++tests;
-                double d;
-                if (!exactRayHit(tri[en.target], o, dir, cache.lo, cache.hi, d)) continue;
-                if (d < bestD || (d == bestD && en.target < bestK)) {
-                    bestD = d;
-                    bestK = en.target;
+            for (int q = 0; q < active; ++q) {
+                const int e0 = part[q]->start[i - begin], e1 = part[q]->start[i - begin + 1];
+                for (int e = e0; e < e1; ++e) {
+                    const MeshRayCache::Entry& en = part[q]->entries[e];
+                    if (static_cast<double>(en.gap) > reach[q]) break;  // sorted by gap
+                    ++tests;
+                    double d;
+                    if (!exactRayHit(tri[en.target], o, dir, cache.lo, cache.hi, d)) continue;
+                    if (d < bestD || (d == bestD && en.target < bestK)) {
+                        bestD = d;
+                        bestK = en.target;
+                    }
                 }
             }
             if (bestK < 0) continue;

@@ -17,6 +17,11 @@
 // at a pose extrapolated half a margin ahead along its motion since its last anchor (when the block's motion
 // bound from there to the current pose is below 3/4 of the margin), so its lists stay valid for about 1.5
 // margins of further motion instead of one.
+// Two parts per segment. Each segment is cut at depth kSplitDepth into a near part [min, split] and a far part
+// [split, max] (when the range spans it), and each part has its own blocks, bounds, anchors and lists, built with
+// gap bounds of that part: a target triangle hit at depth s lies within the motion of the part that contains s,
+// so it is in that part's list. The near part's bounds are much smaller than the whole segment's (the motion
+// bound's rotation term scales with them), so its lists last longer; the far part seldom has a target nearby.
 #pragma once
 
 #include "contact/MeshScene.h"
@@ -146,8 +151,12 @@ struct MeshRayCache {
 
     TargetBvh bvh;
     int blockSize = 0;
-    std::vector<SimTK::Vec3> hullLo_C, hullHi_C, centre_C;  // per casting block: bounds of its segments (C)
-    std::vector<double> radius;                             // per block: segments within radius of centre_C
+    // Blocks: for part p (0 near, 1 far) and casting block r (triangles [r blockSize, (r + 1) blockSize) of the
+    // Morton order), block p * rayBlocks + r, over depths [partLo[p], partHi[p]].
+    int rayBlocks = 0, parts = 1;
+    double partLo[2] = {0, 0}, partHi[2] = {0, 0};
+    std::vector<SimTK::Vec3> hullLo_C, hullHi_C, centre_C;  // per block: bounds of its segment parts (C)
+    std::vector<double> radius;                             // per block: segment parts within radius of centre_C
     SimTK::Vec3 allCentre_C{0};
     double allRadius = 0;
 
@@ -162,6 +171,8 @@ struct MeshRayCache {
     // Counters (diagnostics, not results): block list rebuilds and far/near classifications since construction;
     // near blocks and exact ray-triangle tests of the last call.
     long long blockRebuilds = 0, classifications = 0, predictedRebuilds = 0;
+    // Work of the list rebuilds since construction (diagnostics): BVH node slab tests, prism tests, gap bounds.
+    long long nodeTests = 0, prismTests = 0, gapTests = 0;
     int lastNearBlocks = 0, lastExactTests = 0;
 
     // Forgets every list and classification (the next call is cold); the target BVH is kept.
