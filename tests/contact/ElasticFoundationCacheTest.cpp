@@ -289,6 +289,71 @@ TEST(ElasticFoundationCache, ClearBlocksStayValidWhileClearAndWarmEqualsColdSlid
     EXPECT_EQ(away.cache.classifications, 1);
 }
 
+// Every casting ray against every target triangle (exactRayHit; the nearest accepted hit, ties to the lower target
+// index): the answer the cache must reproduce bit for bit, computed without BVH, lists or margins.
+struct BruteHit {
+    int target = -1;
+    double depth = 0;
+};
+std::vector<BruteHit> bruteForceCast(const MeshScene& target, const MeshCullData& cd, const Transform& X_TC,
+                                     double lo, double hi) {
+    std::vector<RayTargetTriangle> tri(target.triangleCount());
+    for (int k = 0; k < target.triangleCount(); ++k) tri[k] = prepareRayTarget(target.triangle(k));
+    const RigidMap map_TC(X_TC);
+    std::vector<BruteHit> out(cd.order.size());
+    for (std::size_t i = 0; i < cd.order.size(); ++i) {
+        if (cd.normalOrdered_M[i] == Vec3(0)) continue;
+        const Vec3 o = map_TC.apply(cd.centreOrdered_M[i]), dir = -map_TC.rotate(cd.normalOrdered_M[i]);
+        for (int k = 0; k < target.triangleCount(); ++k) {
+            double d;
+            if (!exactRayHit(tri[k], o, dir, lo, hi, d)) continue;
+            if (out[i].target < 0 || d < out[i].depth) out[i] = {k, d};  // k ascending: ties keep the lower
+        }
+    }
+    return out;
+}
+
+// Rays longer than the split depth (MeshMeshQueryCache.h: each segment is cut at 5 mm into a near and a far part
+// with their own lists): with max_proximity 20 mm (as in DM.osim) and the insert pushed 7 mm into the femur, rays
+// hit on both sides of the split. Along a sliding, turning sequence the warm cache equals a cold one bit for bit,
+// and at three of the poses both equal the brute-force cast over all target triangles.
+TEST(ElasticFoundationCache, SplitSegmentsWarmEqualsColdAndBruteForceWithHitsBeyondTheSplit) {
+    const Implant& c = implant();
+    MeshOverlapOptions opt;
+    opt.min_proximity = 0;
+    opt.max_proximity = 0.02;
+    auto pose = [&](int k) {
+        return Transform(Rotation(SimTK::BodyRotationSequence, 0.004 * k, SimTK::XAxis, -0.002 * k, SimTK::YAxis,
+                                  0.003 * k, SimTK::ZAxis),
+                         c.nominal + Vec3(2e-4 * k, 7e-3 - 1e-4 * k, -1.5e-4 * k));
+    };
+    MeshOverlapWorkspace warm;
+    int nearHits = 0, farHits = 0;
+    for (int k = 0; k <= 16; ++k) {
+        MeshOverlapWorkspace cold;
+        findMeshOverlaps(*c.insert, *c.femur, pose(k), opt, cold);
+        findMeshOverlaps(*c.insert, *c.femur, pose(k), opt, warm);
+        expectSameOverlaps(warm, cold, k);
+        for (const TriangleOverlap& ov : cold.overlaps) ++(ov.depth > 5e-3 ? farHits : nearHits);
+        if (k % 8 != 0) continue;
+        const std::vector<BruteHit> brute = bruteForceCast(*c.femur, warm.casting, pose(k), opt.min_proximity,
+                                                           opt.max_proximity);
+        std::size_t hits = 0;
+        for (const BruteHit& h : brute) hits += h.target >= 0;
+        ASSERT_EQ(warm.overlaps.size(), hits) << "pose " << k;
+        for (const TriangleOverlap& ov : warm.overlaps) {
+            const BruteHit& h = brute[ov.casting_position];
+            ASSERT_EQ(ov.target_triangle, h.target) << "pose " << k;
+            ASSERT_TRUE(sameBits(ov.depth, h.depth)) << "pose " << k;
+        }
+    }
+    std::printf("hits over 17 poses: %d within 5 mm, %d deeper; block rebuilds %lld\n", nearHits, farHits,
+                warm.cache.blockRebuilds);
+    EXPECT_GT(farHits, 1000);
+    EXPECT_GT(nearHits, 1000);
+    EXPECT_EQ(warm.cache.parts, 2);
+}
+
 // The cached exact cast against the Embree-ray reference (float ray traversal choosing the hit triangle, depth
 // recomputed in double): the same casting triangles in contact up to rays that graze an edge, the same depths
 // where both hit the same triangle, and totals within 1e-4.
