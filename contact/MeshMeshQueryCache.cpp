@@ -16,6 +16,9 @@ using SimTK::Vec3;
 namespace {
 
 constexpr int kLeafSize = 4;
+// A block's rebuild starts each segment's BVH descent from the nodes of at most this many triangles (or leaves)
+// whose grown boxes overlap the block's bounds, instead of from the root (the same nodes in the same order).
+constexpr int kFrontierTriangles = 128;
 // Absolute slack (m) added to every margin comparison: covers the rounding of positions (~1e-17 m), of the
 // motion bound and of the gap bounds (float storage is rounded down separately) and the edge tolerance.
 constexpr double kSlack = 1e-10;
@@ -219,6 +222,7 @@ int buildNode(TargetBvh& bvh, int first, int count) {
     }
     bvh.nodes[index].lo = lo;
     bvh.nodes[index].hi = hi;
+    bvh.nodes[index].triangles = count;
     if (count <= kLeafSize) {
         bvh.nodes[index].first = first;
         bvh.nodes[index].count = count;
@@ -310,6 +314,27 @@ double blockMotion(const Transform& X_TC, int b, MeshRayCache& cache) {
     return (an.dR * cache.centre_C[b] + an.dp).norm() + an.dRnorm * cache.radius[b];
 }
 
+// The frontier of box [lo, hi] grown by `grow`: in depth-first order (left child first, as the descents), the
+// nodes whose grown boxes overlap it and that are leaves or hold at most kFrontierTriangles triangles.
+void collectFrontier(const TargetBvh& bvh, const Vec3& lo, const Vec3& hi, double grow, std::vector<int>& out) {
+    out.clear();
+    if (bvh.nodes.empty()) return;
+    int stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const int i = stack[--top];
+        const TargetBvh::Node& node = bvh.nodes[i];
+        if (!boxesOverlap(lo, hi, node.lo, node.hi, grow)) continue;
+        if (node.count > 0 || node.triangles <= kFrontierTriangles) {
+            out.push_back(i);
+            continue;
+        }
+        stack[top++] = node.right;
+        stack[top++] = i + 1;
+    }
+}
+
 // Rebuilds block b's candidate lists for the call at pose X_TC, at a predicted anchor pose (see
 // MeshMeshQueryCache.h) or at X_TC: per triangle every target triangle whose gap to the segment at the anchor
 // pose is at most margin + kSlack, sorted by (gap, index).
@@ -347,6 +372,7 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     double nextGap = SimTK::Infinity;
     long long nodeTests = 0, prismTests = 0, gapTests = 0;
     const RigidMap map_TC(X_TC_anchor);
+    bool frontierReady = false;
     for (int i = begin; i < end; ++i) {
         blk.start[i - begin] = static_cast<int>(blk.entries.size());
         const int t = cd.order[i];
@@ -354,13 +380,20 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
         const Vec3 o = map_TC.apply(cd.centre_M[t]), dir = -map_TC.rotate(cd.normal_M[t]);
         const Segment seg(o, dir, sLo, sHi);
         const auto first = blk.entries.size();
+        if (!frontierReady) {  // once per block, when a segment is first cast (one more kSlack for rounding)
+            collectFrontier(bvh, hullLo, hullHi, search + 3 * kSlack, cache.frontier);
+            cache.stack.resize(cache.frontier.size() + 64);
+            frontierReady = true;
+        }
         // Descend the BVH along the segment: a node's box contains its children's, so a grown box the segment
         // misses (the same slab test, monotone in the bounds) prunes exactly the leaves a flat scan would skip.
         // The search radius shrinks to the nearest unlisted gap found so far (never below the margin): only
         // the block's smallest unlisted gap is needed.
-        int stack[64];
+        // Every node the descent from the root would reach lies under a frontier node (its ancestors' grown boxes
+        // meet the segment, which lies in the block's bounds), and the frontier is in the descent's order.
+        int* stack = cache.stack.data();
         int top = 0;
-        stack[top++] = 0;
+        for (auto f = cache.frontier.rbegin(); f != cache.frontier.rend(); ++f) stack[top++] = *f;
         while (top > 0) {
             const int ni = stack[--top];
             const TargetBvh::Node& node = bvh.nodes[ni];

@@ -97,6 +97,7 @@ struct TargetBvh {
     struct Node {
         SimTK::Vec3 lo, hi;
         int first = 0, count = 0;  // leaf: triangles order[first, first + count)
+        int triangles = 0;         // in the subtree
         int right = -1;            // inner node: children at (this + 1) and right
     };
     const MeshScene* scene = nullptr;
@@ -167,6 +168,7 @@ struct MeshRayCache {
     long long calls = 0;
     int callAnchor = -1;  // anchor made in the current call, if any
     std::vector<int> leafScratch;
+    std::vector<int> frontier, stack;  // rebuild scratch: a block's BVH frontier, a segment's descent stack
 
     // Counters (diagnostics, not results): block list rebuilds and far/near classifications since construction;
     // near blocks and exact ray-triangle tests of the last call.
