@@ -174,6 +174,7 @@ void runEvaluatePath(benchmark::State& state, const Case& c, bool cold) {
     const auto& poses = cold ? c.poses : c.path;
     evaluateElasticFoundation(*c.insert, *c.femur, poses[0], Transform(), o, ws, r);
     const long long rebuilds0 = ws.cache.blockRebuilds, classes0 = ws.cache.classifications;
+    const long long nodes0 = ws.cache.nodeTests, prisms0 = ws.cache.prismTests, gaps0 = ws.cache.gapTests;
     for (auto _ : state) {
         if (cold) ws.cache.forgetLists();
         evaluateElasticFoundation(*c.insert, *c.femur, poses[k++ % poses.size()], Transform(), o, ws, r);
@@ -184,6 +185,11 @@ void runEvaluatePath(benchmark::State& state, const Case& c, bool cold) {
         static_cast<double>(ws.cache.blockRebuilds - rebuilds0) / static_cast<double>(state.iterations());
     state.counters["classifications_per_eval"] =
         static_cast<double>(ws.cache.classifications - classes0) / static_cast<double>(state.iterations());
+    // The rebuilds' work (MeshRayCache diagnostics): BVH box tests, prism tests and gap bounds per evaluation.
+    const double evals = static_cast<double>(state.iterations());
+    state.counters["node_tests_per_eval"] = static_cast<double>(ws.cache.nodeTests - nodes0) / evals;
+    state.counters["prism_tests_per_eval"] = static_cast<double>(ws.cache.prismTests - prisms0) / evals;
+    state.counters["gap_bounds_per_eval"] = static_cast<double>(ws.cache.gapTests - gaps0) / evals;
 }
 
 void runCalcForce(benchmark::State& state, const Case& c) {

@@ -315,16 +315,19 @@ double blockMotion(const Transform& X_TC, int b, MeshRayCache& cache) {
 }
 
 // The frontier of box [lo, hi] grown by `grow`: in depth-first order (left child first, as the descents), the
-// nodes whose grown boxes overlap it and that are leaves or hold at most kFrontierTriangles triangles.
-void collectFrontier(const TargetBvh& bvh, const Vec3& lo, const Vec3& hi, double grow, std::vector<int>& out) {
+// nodes whose grown boxes overlap it and that are leaves or hold at most kFrontierTriangles triangles. Returns the
+// number of boxes tested.
+long long collectFrontier(const TargetBvh& bvh, const Vec3& lo, const Vec3& hi, double grow, std::vector<int>& out) {
     out.clear();
-    if (bvh.nodes.empty()) return;
+    long long tested = 0;
+    if (bvh.nodes.empty()) return tested;
     int stack[64];
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
         const int i = stack[--top];
         const TargetBvh::Node& node = bvh.nodes[i];
+        ++tested;
         if (!boxesOverlap(lo, hi, node.lo, node.hi, grow)) continue;
         if (node.count > 0 || node.triangles <= kFrontierTriangles) {
             out.push_back(i);
@@ -333,6 +336,7 @@ void collectFrontier(const TargetBvh& bvh, const Vec3& lo, const Vec3& hi, doubl
         stack[top++] = node.right;
         stack[top++] = i + 1;
     }
+    return tested;
 }
 
 // Rebuilds block b's candidate lists for the call at pose X_TC, at a predicted anchor pose (see
@@ -381,7 +385,7 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
         const Segment seg(o, dir, sLo, sHi);
         const auto first = blk.entries.size();
         if (!frontierReady) {  // once per block, when a segment is first cast (one more kSlack for rounding)
-            collectFrontier(bvh, hullLo, hullHi, search + 3 * kSlack, cache.frontier);
+            nodeTests += collectFrontier(bvh, hullLo, hullHi, search + 3 * kSlack, cache.frontier);
             cache.stack.resize(cache.frontier.size() + 64);
             frontierReady = true;
         }

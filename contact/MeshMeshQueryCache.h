@@ -173,7 +173,8 @@ struct MeshRayCache {
     // Counters (diagnostics, not results): block list rebuilds and far/near classifications since construction;
     // near blocks and exact ray-triangle tests of the last call.
     long long blockRebuilds = 0, classifications = 0, predictedRebuilds = 0;
-    // Work of the list rebuilds since construction (diagnostics): BVH node slab tests, prism tests, gap bounds.
+    // Work of the list rebuilds since construction (diagnostics): BVH box tests (frontiers' and segments'),
+    // prism tests, gap bounds.
     long long nodeTests = 0, prismTests = 0, gapTests = 0;
     int lastNearBlocks = 0, lastExactTests = 0;
 
