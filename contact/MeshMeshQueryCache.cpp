@@ -207,7 +207,8 @@ bool segmentMeetsPrism(const RayTargetTriangle& T, const Vec3& o, const Vec3& di
            clip(alpha[2], beta[2]) && clip(alpha[3], beta[3]);
 }
 
-int buildNode(TargetBvh& bvh, int first, int count) {
+// centre: each triangle's centre (a + b + c) / 3, computed once per build.
+int buildNode(TargetBvh& bvh, const std::vector<Vec3>& centre, int first, int count) {
     const int index = static_cast<int>(bvh.nodes.size());
     bvh.nodes.emplace_back();
     Vec3 lo(SimTK::Infinity), hi(-SimTK::Infinity);
@@ -232,12 +233,8 @@ int buildNode(TargetBvh& bvh, int first, int count) {
     // Split at the median of the triangle centres along the longest axis of their bounds (a spatial median: the
     // Morton order's halves can be two separated clusters whose box covers the space between them).
     Vec3 clo(SimTK::Infinity), chi(-SimTK::Infinity);
-    auto centre = [&](int t) {
-        const MeshScene::Triangle& T = bvh.scene->triangle(t);
-        return (T.a + T.b + T.c) / 3.0;
-    };
     for (int i = first; i < first + count; ++i) {
-        const Vec3 c = centre(bvh.order[i]);
+        const Vec3& c = centre[bvh.order[i]];
         for (int k = 0; k < 3; ++k) {
             clo[k] = std::min(clo[k], c[k]);
             chi[k] = std::max(chi[k], c[k]);
@@ -247,11 +244,11 @@ int buildNode(TargetBvh& bvh, int first, int count) {
     const int axis = ext[0] >= ext[1] && ext[0] >= ext[2] ? 0 : (ext[1] >= ext[2] ? 1 : 2);
     std::nth_element(bvh.order.begin() + first, bvh.order.begin() + first + half, bvh.order.begin() + first + count,
                      [&](int x, int y) {
-                         const double cx = centre(x)[axis], cy = centre(y)[axis];
+                         const double cx = centre[x][axis], cy = centre[y][axis];
                          return cx != cy ? cx < cy : x < y;
                      });
-    buildNode(bvh, first, half);
-    const int right = buildNode(bvh, first + half, count - half);
+    buildNode(bvh, centre, first, half);
+    const int right = buildNode(bvh, centre, first + half, count - half);
     bvh.nodes[index].right = right;
     return index;
 }
@@ -526,7 +523,12 @@ void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrd
     for (int t = 0; t < target.triangleCount(); ++t) tri[t] = prepareRayTarget(target.triangle(t));
     nodes.clear();
     nodes.reserve(2 * (order.size() / kLeafSize + 1));
-    if (!order.empty()) buildNode(*this, 0, static_cast<int>(order.size()));
+    std::vector<Vec3> centre(target.triangleCount());
+    for (int t = 0; t < target.triangleCount(); ++t) {
+        const MeshScene::Triangle& T = target.triangle(t);
+        centre[t] = (T.a + T.b + T.c) / 3.0;
+    }
+    if (!order.empty()) buildNode(*this, centre, 0, static_cast<int>(order.size()));
 }
 
 bool TargetBvh::anyLeafOverlaps(const Vec3& lo, const Vec3& hi, double grow) const {
