@@ -11,11 +11,13 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 
 namespace po = boost::program_options;
 
@@ -42,7 +44,8 @@ void printSummary(const CsvTable& t) {
 
 // Command-line overrides of the model's activity settings.
 void applyRunOptions(ModelDescription& desc, const std::string& activity, const std::string& flexion,
-                     const std::string& tibia, double speed_deg_s, double quadriceps_N) {
+                     const std::string& tibia, double speed_deg_s, double quadriceps_N,
+                     const std::string& integrator, double accuracy) {
     const bool dynamic = activity != "sweep";
     if (activity != desc.activity.type) {  // the file's range is for another activity: this one's defaults
         desc.activity.range_given = false;
@@ -65,6 +68,22 @@ void applyRunOptions(ModelDescription& desc, const std::string& activity, const 
     }
     if (quadriceps_N >= 0) desc.quadriceps.force_N = quadriceps_N;
     else if (quadriceps_N != -1) throw InputError("--quadriceps: expected a force >= 0 in N");
+    if (!integrator.empty()) {
+        static const char* const kIntegrators[] = {"semi-explicit-euler2", "bdf2", "cpodes", "rk-merson"};
+        if (std::find(std::begin(kIntegrators), std::end(kIntegrators), integrator) == std::end(kIntegrators))
+            throw InputError("--integrator '" + integrator +
+                             "': expected semi-explicit-euler2, bdf2, cpodes or rk-merson");
+        desc.activity.integrator = integrator;
+        desc.activity.integrator_given = true;
+    }
+    if (accuracy != 0) {  // the model file's range for activity.accuracy
+        if (!(accuracy >= 1e-8 && accuracy <= 0.1)) {
+            char buf[120];
+            std::snprintf(buf, sizeof buf, "--accuracy %g: expected a relative accuracy in [1e-8, 0.1]", accuracy);
+            throw InputError(buf);
+        }
+        desc.activity.accuracy = accuracy;
+    }
 }
 
 }  // namespace
@@ -74,12 +93,13 @@ std::string defaultModelPath() { return std::string(TROCHLEA_DATA_DIR) + "/model
 int runCommand(const std::vector<std::string>& args) {
     po::options_description opts(
         "usage: trochlea run [MODEL.yaml|MODEL.osim] [--activity NAME] [--flexion FROM:TO[:STEP]] [--tibia free]\n"
-        "                    [--speed DEG_PER_S] [--quadriceps N] --out DIR\n\n"
+        "                    [--speed DEG_PER_S] [--quadriceps N] [--integrator NAME] [--accuracy A] --out DIR\n\n"
         "Runs an activity on a knee model and writes DIR/results.csv (mm, deg, N; the header states the\n"
         "conventions). MODEL defaults to the built-in knee. Exit status: 0 ok, 2 invalid input, 3 solve failed.\n\n"
         "options");
     std::string model, activity, flexion, out, tibia;
-    double speed = 0, quadriceps = -1;
+    std::string integrator;
+    double speed = 0, quadriceps = -1, accuracy = 0;
     opts.add_options()("help,h", "show this help")(
         "activity", po::value<std::string>(&activity),
         "activity to run (default: the model's activity.type): sweep (quasi-static flexion, patella, and with "
@@ -94,6 +114,12 @@ int runCommand(const std::vector<std::string>& args) {
         "tibia", po::value<std::string>(&tibia), "sweep: 'prescribed' (along tibia_path) or 'free' (in equilibrium)")(
         "speed", po::value<double>(&speed), "dynamic activities: flexion speed in deg/s (default 20)")(
         "quadriceps", po::value<double>(&quadriceps), "quadriceps force in N (sweep and passive flexion)")(
+        "integrator", po::value<std::string>(&integrator),
+        "dynamic activities: semi-explicit-euler2, bdf2, cpodes or rk-merson (default: the model's "
+        "activity.integrator, else the activity's own; knee/DynamicRun.h compares them)")(
+        "accuracy", po::value<double>(&accuracy),
+        "dynamic activities: the integrator's relative accuracy, in [1e-8, 0.1] (default: the model's "
+        "activity.accuracy, else 1e-3)")(
         "out", po::value<std::string>(&out), "output directory (created if needed)")(
         "model", po::value<std::string>(&model), "model file (positional)");
     po::positional_options_description pos;
@@ -108,7 +134,7 @@ int runCommand(const std::vector<std::string>& args) {
     try {
         ModelDescription desc = loadAnyModel(model);
         if (activity.empty()) activity = desc.activity.type;
-        applyRunOptions(desc, activity, flexion, tibia, speed, quadriceps);
+        applyRunOptions(desc, activity, flexion, tibia, speed, quadriceps, integrator, accuracy);
         desc = withModelGraft(desc);  // an mpfl_graft section: MPFL removed, the graft in place (docs/mpfl.md)
         const auto t0 = std::chrono::steady_clock::now();
         KneeModel knee(desc);

@@ -22,6 +22,15 @@
 //   of those steps fell in 0.25-2.25 s, where the seated-extension controller's rate feedback on the tibia fed a
 //   33 Hz oscillation: knee/SeatedExtension.h.)
 // - cpodes: the same BDF at its full order (5); rk-merson: explicit 4th/5th order.
+// Accuracy of the seated extension's default (bdf2 at 1e-3), against bdf2 at 3e-5 (largest / 95th percentile of the
+// differences over the 751 samples; measured 2026-12-14 with `trochlea run ... --accuracy A`):
+//   built-in: PF force 0.29 / 0.12 N, patellar tilt 0.014 / 0.011 deg, flexion 0.008 / 0.005 deg (3892 steps,
+//     1.28 s user); at 3e-3 PF 3.0 / 1.7 N (1577 steps, 1.07 s); at 1e-2 PF 6.6 / 3.6 N, flexion 0.29 deg (799
+//     steps, 0.97 s).
+//   DM: PF force 4.5 / 0.19 N (the largest where the PF contact regions join, a jump whose time shifts by one
+//     step), tilt 0.13 / 0.095 deg, flexion 0.007 / 0.002 deg (5388 steps, 5.4 s); at 1e-2 PF 13 / 0.97 N,
+//     quadriceps 9.6 / 1.1 N, tilt 0.21 / 0.12 deg (1599 steps, 3.6 s).
+//   1e-3 stays the default: 3e-3 already makes the built-in knee's PF error ten times larger.
 // Constraint tolerance 1e-6.
 #pragma once
 

@@ -62,5 +62,9 @@ sed 's/toward_femur_point_mm: \[20, 250, 0\]/toward_femur_point_mm: [20, 250, 30
 check "a faulting run exits 3 with the reason" 3 "the patella dislocates laterally" "$exe" run "$scratch/lateral_quad.yaml" --activity passive-flexion --flexion 20:90 --speed 40 --out "$scratch/run_fault"
 rows=$(grep -vc '^#' "$scratch/run_fault/results.csv")
 [[ $rows -gt 5 && $rows -lt 120 ]] && grep -q '^# status: failed: the patella dislocates laterally (BOI .*) at t = ' "$scratch/run_fault/results.csv" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL faulting run: results.csv has $rows lines (want header + the rows up to the fault, fewer than the full run's 176) or no 'status: failed' line"; }
+check "accuracy out of range" 2 "--accuracy 0.5: expected a relative accuracy in [1e-8, 0.1]" "$exe" run --activity passive-flexion --accuracy 0.5 --out "$scratch/o"
+check "unknown integrator" 2 "--integrator 'euler'" "$exe" run --activity passive-flexion --integrator euler --out "$scratch/o"
+check "integrator and accuracy from the command line" 0 "rows written" "$exe" run --activity passive-flexion --flexion 0:10 --integrator rk-merson --accuracy 1e-2 --out "$scratch/run_acc"
+grep -q '^# passive flexion .*integrator rk-merson, accuracy 1e-02' "$scratch/run_acc/results.csv" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL --integrator/--accuracy: results.csv's header does not name rk-merson at accuracy 1e-02"; }
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]
