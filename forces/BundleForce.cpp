@@ -106,6 +106,17 @@ void BundleForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::Spa
     path_.applyTension(matter_, state, calcTension(state), bodyForces);
 }
 
+void BundleForce::applyForce(const SimTK::State& state, const BodyKinematics_G* bodies_G,
+                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
+    if (path_.segmentWrap()) {
+        path_.applyTension(matter_, state, calcTension(state), bodyForces);
+        return;
+    }
+    path_.applyStraightTension(bodies_G, damping_ != 0,
+                               [this](double length, double speed) { return tensionAt(length, speed); },
+                               bodyForces);
+}
+
 SimTK::Real BundleForce::calcPotentialEnergy(const SimTK::State& state) const {
     const double length = calcLength(state);
     if (law_ == BundleDescription::Law::Blankevoort)

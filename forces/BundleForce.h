@@ -42,6 +42,12 @@ public:
     SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
     bool dependsOnlyOnPositions() const override { return damping_ == 0; }
 
+    // calcForce with the bodies' kinematics fetched by the caller (BundleSetForce, once for many bundles):
+    // bodies_G[index] must hold the transform of every body of a straight path and, when the bundle has damping,
+    // its velocity. A wrapped path fetches its own from the state. Adds exactly what calcForce adds.
+    void applyForce(const SimTK::State& state, const BodyKinematics_G* bodies_G,
+                    SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
+
 private:
     double tensionAt(double length, double speed) const;
 

@@ -186,66 +186,24 @@ double BundlePath::applyStraightTension(const SimTK::SimbodyMatterSubsystem& mat
     // Each distinct body's kinematics, fetched once (a path touches at most a few bodies).
     struct Body {
         SimTK::MobilizedBodyIndex index;
-        const SimTK::Transform* X_GB;
-        const SimTK::SpatialVec* V_GB;
+        BodyKinematics_G kinematics;
     };
     Body bodies[4];
     int nBodies = 0;
-    auto bodyOf = [&](SimTK::MobilizedBodyIndex index) -> const Body* {
+    auto kinematicsOf = [&](SimTK::MobilizedBodyIndex index) -> const BodyKinematics_G& {
         for (int k = 0; k < nBodies; ++k) {
-            if (bodies[k].index == index) return &bodies[k];
+            if (bodies[k].index == index) return bodies[k].kinematics;
         }
         const SimTK::MobilizedBody& b = matter.getMobilizedBody(index);
-        const Body fetched{index, &b.getBodyTransform(state), withSpeed ? &b.getBodyVelocity(state) : nullptr};
+        const Body fetched{index, {&b.getBodyTransform(state), withSpeed ? &b.getBodyVelocity(state) : nullptr}};
         if (nBodies < 4) {
             bodies[nBodies] = fetched;
-            return &bodies[nBodies++];
+            return bodies[nBodies++].kinematics;
         }
         bodies[3] = fetched;  // more than four bodies on one path: keep the latest (still correct, fetched again)
-        return &bodies[3];
+        return bodies[3].kinematics;
     };
-    // Per station: offset from its body origin r_G = R_GB p_B, position p_G and (withSpeed) velocity v_G, in the
-    // arithmetic of MobilizedBody::findStationLocationInGround / findStationVelocityInGround.
-    struct Point {
-        SimTK::MobilizedBodyIndex body;
-        Vec3 r_G, p_G, v_G;
-    };
-    constexpr int kInline = 8;
-    Point inlinePoints[kInline];
-    std::vector<Point> heapPoints;
-    const int n = static_cast<int>(points_B_.size());
-    Point* pts = inlinePoints;
-    if (n > kInline) {
-        heapPoints.resize(n);
-        pts = heapPoints.data();
-    }
-    for (int i = 0; i < n; ++i) {
-        const auto& [index, p_B] = points_B_[i];
-        const Body* b = bodyOf(index);
-        Point& pt = pts[i];
-        pt.body = index;
-        pt.r_G = b->X_GB->R() * p_B;
-        pt.p_G = b->X_GB->p() + pt.r_G;
-        pt.v_G = withSpeed ? (*b->V_GB)[1] + (*b->V_GB)[0] % pt.r_G : Vec3(0);
-    }
-    double length = 0, speed = 0;
-    for (int i = 1; i < n; ++i) {
-        const Vec3 d = pts[i].p_G - pts[i - 1].p_G;
-        const double len = d.norm();
-        length += len;
-        if (withSpeed && len > 0) speed += ~(d / len) * (pts[i].v_G - pts[i - 1].v_G);
-    }
-    const double tension = tensionOf(length, speed);
-    if (tension == 0) return tension;
-    for (int i = 1; i < n; ++i) {
-        const Vec3 d = pts[i].p_G - pts[i - 1].p_G;
-        const double len = d.norm();
-        if (!(len > 0) || pts[i].body == pts[i - 1].body) continue;  // internal to one body: the pair cancels
-        const Vec3 f_G = (tension / len) * d;  // on the segment's first point, toward the second
-        bodyForces[pts[i - 1].body] += SimTK::SpatialVec(pts[i - 1].r_G % f_G, f_G);
-        bodyForces[pts[i].body] -= SimTK::SpatialVec(pts[i].r_G % f_G, f_G);
-    }
-    return tension;
+    return straightPass(kinematicsOf, withSpeed, tensionOf, bodyForces);
 }
 
 }  // namespace trochlea

@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <optional>
+#include <stdexcept>
 
 #include <utility>
 #include <vector>
@@ -28,6 +29,13 @@ double pathLength(const std::vector<SimTK::Vec3>& points);
 struct BundleWrap {
     SimTK::MobilizedBodyIndex body;
     WrapCylinder cylinder_W;
+};
+
+// A body's transform X_GB and spatial velocity V_GB (angular, linear; null when not needed) in ground, as the
+// state's cache holds them (pointers into it, valid while the state is not changed).
+struct BodyKinematics_G {
+    const SimTK::Transform* X_GB = nullptr;
+    const SimTK::SpatialVec* V_GB = nullptr;
 };
 
 class BundlePath {
@@ -72,10 +80,76 @@ public:
     double applyStraightTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                                 bool withSpeed, const std::function<double(double, double)>& tensionOf,
                                 SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
+    // The same pass with the bodies' kinematics already fetched (BundleSetForce: once for all bundles):
+    // bodies_G[index] holds the transform and, if withSpeed, the velocity of every body the path touches.
+    // tensionOf is any callable double(double length_m, double speed_m_per_s). Same arithmetic, same result.
+    template <class TensionOf>
+    double applyStraightTension(const BodyKinematics_G* bodies_G, bool withSpeed, const TensionOf& tensionOf,
+                                SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
 
 private:
+    // The one pass of applyStraightTension; kinematicsOf(index) returns the BodyKinematics_G of a body.
+    template <class KinematicsOf, class TensionOf>
+    double straightPass(const KinematicsOf& kinematicsOf, bool withSpeed, const TensionOf& tensionOf,
+                        SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
+
     std::vector<Station> points_B_;
     std::optional<BundleWrap> segment_wrap_;
 };
+
+template <class TensionOf>
+double BundlePath::applyStraightTension(const BodyKinematics_G* bodies_G, bool withSpeed, const TensionOf& tensionOf,
+                                        SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
+    if (segment_wrap_) throw std::logic_error("BundlePath::applyStraightTension: the path wraps");
+    return straightPass([bodies_G](SimTK::MobilizedBodyIndex index) -> const BodyKinematics_G& { return bodies_G[index]; },
+                        withSpeed, tensionOf, bodyForces);
+}
+
+template <class KinematicsOf, class TensionOf>
+double BundlePath::straightPass(const KinematicsOf& kinematicsOf, bool withSpeed, const TensionOf& tensionOf,
+                                SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
+    // Per station: offset from its body origin r_G = R_GB p_B, position p_G and (withSpeed) velocity v_G, in the
+    // arithmetic of MobilizedBody::findStationLocationInGround / findStationVelocityInGround.
+    struct Point {
+        SimTK::MobilizedBodyIndex body;
+        SimTK::Vec3 r_G, p_G, v_G;
+    };
+    constexpr int kInline = 8;
+    Point inlinePoints[kInline];
+    std::vector<Point> heapPoints;
+    const int n = static_cast<int>(points_B_.size());
+    Point* pts = inlinePoints;
+    if (n > kInline) {
+        heapPoints.resize(n);
+        pts = heapPoints.data();
+    }
+    for (int i = 0; i < n; ++i) {
+        const auto& [index, p_B] = points_B_[i];
+        const BodyKinematics_G& b = kinematicsOf(index);
+        Point& pt = pts[i];
+        pt.body = index;
+        pt.r_G = b.X_GB->R() * p_B;
+        pt.p_G = b.X_GB->p() + pt.r_G;
+        pt.v_G = withSpeed ? (*b.V_GB)[1] + (*b.V_GB)[0] % pt.r_G : SimTK::Vec3(0);
+    }
+    double length = 0, speed = 0;
+    for (int i = 1; i < n; ++i) {
+        const SimTK::Vec3 d = pts[i].p_G - pts[i - 1].p_G;
+        const double len = d.norm();
+        length += len;
+        if (withSpeed && len > 0) speed += ~(d / len) * (pts[i].v_G - pts[i - 1].v_G);
+    }
+    const double tension = tensionOf(length, speed);
+    if (tension == 0) return tension;
+    for (int i = 1; i < n; ++i) {
+        const SimTK::Vec3 d = pts[i].p_G - pts[i - 1].p_G;
+        const double len = d.norm();
+        if (!(len > 0) || pts[i].body == pts[i - 1].body) continue;  // internal to one body: the pair cancels
+        const SimTK::Vec3 f_G = (tension / len) * d;  // on the segment's first point, toward the second
+        bodyForces[pts[i - 1].body] += SimTK::SpatialVec(pts[i - 1].r_G % f_G, f_G);
+        bodyForces[pts[i].body] -= SimTK::SpatialVec(pts[i].r_G % f_G, f_G);
+    }
+    return tension;
+}
 
 }  // namespace trochlea

@@ -5,6 +5,7 @@
 #include "engine/Error.h"
 #include "knee/KneeCoordinates.h"
 #include "knee/ReferencePose.h"
+#include "forces/BundleSetForce.h"
 #include "forces/MuscleLineOfAction.h"
 #include "contact/HertzLaw.h"
 #include "contact/PfMeshContact.h"
@@ -97,6 +98,10 @@ KneeModel::KneeModel(ModelDescription description)
     indexById[int(BodyId::Femur)] = matter_.Ground().getMobilizedBodyIndex();
     indexById[int(BodyId::Tibia)] = tibia_.getMobilizedBodyIndex();
     indexById[int(BodyId::Patella)] = patella_.getMobilizedBodyIndex();
+    // All bundles in two force elements (BundleSetForce: body kinematics fetched once per evaluation), the
+    // undamped then the damped ones, each in the description's order: Simbody sums position-only forces apart,
+    // so this adds the same terms in the same order as one element per bundle did.
+    std::vector<std::unique_ptr<BundleForce>> undamped, damped;
     for (const BundleDescription& b : desc_.bundles) {
         double l0 = 0;
         if (b.slack_length_m) {
@@ -106,10 +111,12 @@ KneeModel::KneeModel(ModelDescription description)
             l0 = l_ref / (1.0 + *b.reference_strain);
         }
         slackLengths_.push_back(l0);
-        auto* impl = new BundleForce(matter_, b, l0, indexById);
-        Force::Custom(forces_, impl);
-        bundles_.push_back(impl);
+        auto impl = std::make_unique<BundleForce>(matter_, b, l0, indexById);
+        bundles_.push_back(impl.get());
+        (impl->dependsOnlyOnPositions() ? undamped : damped).push_back(std::move(impl));
     }
+    if (!undamped.empty()) Force::Custom(forces_, new BundleSetForce(matter_, std::move(undamped)));
+    if (!damped.empty()) Force::Custom(forces_, new BundleSetForce(matter_, std::move(damped)));
 
     auto* quad = new QuadricepsForce(matter_, desc_.quadriceps, matter_.Ground().getMobilizedBodyIndex(),
                                      patella_.getMobilizedBodyIndex());
