@@ -132,18 +132,31 @@ double BundlePath::straightPass(const KinematicsOf& kinematicsOf, bool withSpeed
         pt.p_G = b.X_GB->p() + pt.r_G;
         pt.v_G = withSpeed ? (*b.V_GB)[1] + (*b.V_GB)[0] % pt.r_G : SimTK::Vec3(0);
     }
+    // Per segment i (from point i - 1 to i): d = p_i - p_{i-1} and its length, computed once for both passes.
+    struct Segment {
+        SimTK::Vec3 d;
+        double len;
+    };
+    Segment inlineSegments[kInline];
+    std::vector<Segment> heapSegments;
+    Segment* seg = inlineSegments;
+    if (n > kInline) {
+        heapSegments.resize(n);
+        seg = heapSegments.data();
+    }
     double length = 0, speed = 0;
     for (int i = 1; i < n; ++i) {
         const SimTK::Vec3 d = pts[i].p_G - pts[i - 1].p_G;
         const double len = d.norm();
+        seg[i] = {d, len};
         length += len;
         if (withSpeed && len > 0) speed += ~(d / len) * (pts[i].v_G - pts[i - 1].v_G);
     }
     const double tension = tensionOf(length, speed);
     if (tension == 0) return tension;
     for (int i = 1; i < n; ++i) {
-        const SimTK::Vec3 d = pts[i].p_G - pts[i - 1].p_G;
-        const double len = d.norm();
+        const SimTK::Vec3& d = seg[i].d;
+        const double len = seg[i].len;
         if (!(len > 0) || pts[i].body == pts[i - 1].body) continue;  // internal to one body: the pair cancels
         const SimTK::Vec3 f_G = (tension / len) * d;  // on the segment's first point, toward the second
         bodyForces[pts[i - 1].body] += SimTK::SpatialVec(pts[i - 1].r_G % f_G, f_G);
