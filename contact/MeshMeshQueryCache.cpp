@@ -376,9 +376,9 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     bool frontierReady = false;
     for (int i = begin; i < end; ++i) {
         blk.start[i - begin] = static_cast<int>(blk.entries.size());
-        const int t = cd.order[i];
-        if (cd.normal_M[t] == Vec3(0) || !anyNear) continue;
-        const Vec3 o = map_TC.apply(cd.centre_M[t]), dir = -map_TC.rotate(cd.normal_M[t]);
+        // The casting data in Morton order (the same values as centre_M/normal_M of cd.order[i], read in sequence).
+        if (cd.normalOrdered_M[i] == Vec3(0) || !anyNear) continue;
+        const Vec3 o = map_TC.apply(cd.centreOrdered_M[i]), dir = -map_TC.rotate(cd.normalOrdered_M[i]);
         const Segment seg(o, dir, sLo, sHi);
         const auto first = blk.entries.size();
         if (!frontierReady) {  // once per block, when a segment is first cast (one more kSlack for rounding)
