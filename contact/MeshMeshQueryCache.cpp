@@ -300,6 +300,7 @@ void prepareBlocks(const MeshCullData& cd, double lo, double hi, MeshRayCache& c
     for (MeshRayCache::Block& blk : cache.blocks) {
         blk.near = false;
         blk.anchor = -1;
+        blk.witness = -1;
     }
     cache.anchors.clear();
     cache.classified = false;
@@ -369,10 +370,30 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     Vec3 hullLo, hullHi;
     movedBox(X_TC_anchor, cache.hullLo_C[b], cache.hullHi_C[b], hullLo, hullHi);
     const bool anyNear = bvh.anyLeafOverlaps(hullLo, hullHi, search + 2 * kSlack);
-    // Smallest gap bound of the triangles found within `search` but not listed (gap > reach).
+    // Smallest gap bound of the triangles found within `search` but not listed (gap > reach), and the triangle.
     double nextGap = SimTK::Infinity;
+    int nextTarget = -1;
     long long nodeTests = 0, prismTests = 0, gapTests = 0;
     const RigidMap map_TC(X_TC_anchor);
+    // A block that searches beyond the margin starts from the gaps of its segments to the triangle that was
+    // nearest unlisted at its last rebuild (usually still about as near): a gap of a triangle that is not listed,
+    // so an upper bound of the smallest one, and the descents below need only look that far. Used only below the
+    // search radius, where the descents would have found it too: the same nextGap and validFor.
+    const int witness = blk.witness;
+    if (anyNear && search > cache.margin && witness >= 0 && bvh.tri[witness].n != Vec3(0)) {
+        const RayTargetTriangle& T = bvh.tri[witness];
+        for (int i = begin; i < end; ++i) {
+            if (cd.normalOrdered_M[i] == Vec3(0)) continue;
+            const Vec3 o = map_TC.apply(cd.centreOrdered_M[i]), dir = -map_TC.rotate(cd.normalOrdered_M[i]);
+            ++gapTests;
+            const double gap = segmentTriangleGap(T, o, dir, sLo, sHi);
+            if (gap > reach && gap < search && gap < nextGap) {
+                nextGap = gap;
+                nextTarget = witness;
+            }
+        }
+        if (nextTarget >= 0) search = std::max(cache.margin, std::min(search, nextGap));
+    }
     bool frontierReady = false;
     for (int i = begin; i < end; ++i) {
         blk.start[i - begin] = static_cast<int>(blk.entries.size());
@@ -417,6 +438,7 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
                     blk.entries.push_back({k, roundedDown(std::max(0.0, gap - kSlack))});
                 } else if (gap < nextGap) {
                     nextGap = gap;
+                    nextTarget = k;
                     search = std::max(cache.margin, std::min(search, nextGap));
                 }
             }
@@ -435,6 +457,7 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     // `search` of its bounds: while they move by less than their distance to the nearest leaf box (capped at
     // the far margin).
     blk.validFor = std::max(cache.margin, std::min(search, nextGap - kSlack));
+    blk.witness = nextTarget;
     if (!anyNear) {
         blk.validFor = std::max(search, bvh.boxClearance(hullLo, hullHi, cache.farMargin) - kSlack);
     }

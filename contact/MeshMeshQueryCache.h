@@ -141,6 +141,8 @@ struct MeshRayCache {
         float minGap = 0;            // smallest gap of its entries (+inf if none), rounded down
         double validFor = 0;         // m: the lists hold while the block's segments move by less than this
                                      // (>= the margin: the smallest gap bound of a triangle not listed)
+        int witness = -1;            // the unlisted target triangle with that smallest gap at the last rebuild
+                                     // (-1: none found); where the next rebuild's search starts
         std::vector<int> start;      // per triangle of the block: entries[start[i], start[i + 1])
         std::vector<Entry> entries;  // per triangle sorted by (gap, target)
     };
