@@ -134,6 +134,8 @@ int anchorFor(const Transform& X_TC, MeshRayCache& cache) {
     an.dp = Vec3(0);
     an.dRnorm = 0;
     an.allMoved = 0;
+    an.movedAt = 0;
+    an.stepSumAt = cache.stepSum;
     cache.callAnchor = slot;
     return slot;
 }
@@ -142,6 +144,7 @@ int anchorFor(const Transform& X_TC, MeshRayCache& cache) {
 int newAnchorAt(const Transform& X_A, MeshRayCache& cache) {
     const int slot = claimAnchor(X_A, cache, cache.callAnchor);
     cache.anchors[slot].stamp = -1;
+    cache.anchors[slot].movedAt = SimTK::Infinity;
     return slot;
 }
 
@@ -182,6 +185,8 @@ const MeshRayCache::Anchor& anchorMotion(const Transform& X_TC, int a, MeshRayCa
     an.dp = X_TC.p() - an.X_TC.p();
     an.dRnorm = rotationChange(X_TC.R(), an.X_TC.R());
     an.allMoved = (an.dR * cache.allCentre_C + an.dp).norm() + an.dRnorm * cache.allRadius;
+    an.movedAt = an.allMoved;
+    an.stepSumAt = cache.stepSum;
     return an;
 }
 
@@ -304,6 +309,7 @@ void prepareBlocks(const MeshCullData& cd, double lo, double hi, MeshRayCache& c
     }
     cache.anchors.clear();
     cache.classified = false;
+    cache.haveLastPose = false;
 }
 
 // Motion bound of block b's segment points since its anchor (m).
@@ -638,6 +644,18 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
     }
     ++cache.calls;
     cache.callAnchor = -1;
+    // The motion since the previous call, in whole kStepUnits rounded up (+1 for the rounding of the bound); a
+    // step of a metre or more (or not finite) instead makes every anchor's bound unknown.
+    if (cache.haveLastPose) {
+        const double step = motionBound(X_TC, cache.X_TC_last, cache.allCentre_C, cache.allRadius);
+        if (step < 1.0) {
+            cache.stepSum += static_cast<long long>(std::ceil(step / MeshRayCache::kStepUnit)) + 1;
+        } else {
+            for (MeshRayCache::Anchor& an : cache.anchors) an.movedAt = SimTK::Infinity;
+        }
+    }
+    cache.X_TC_last = X_TC;
+    cache.haveLastPose = true;
     if (!cache.classified ||
         !(motionBound(X_TC, cache.X_TC_classified, cache.allCentre_C, cache.allRadius) < cache.farMargin)) {
         classify(cd, X_TC, cache);
@@ -652,7 +670,17 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
         MeshRayCache::Block& blk = cache.blocks[b];
         if (!blk.near) return -1;
         ++nearBlocks;
-        // Cheap first: the bound over the whole casting mesh; per block only where it decides something.
+        // Cheapest first: an upper bound of the anchor's allMoved from its last computed value and the steps
+        // since (no per-anchor work). If it already shows the block valid with nothing to test, so would allMoved.
+        {
+            const MeshRayCache::Anchor& an = cache.anchors[blk.anchor];
+            if (an.stamp != cache.calls) {
+                const double bound =
+                    an.movedAt + static_cast<double>(cache.stepSum - an.stepSumAt) * MeshRayCache::kStepUnit;
+                if (bound < blk.validFor && static_cast<double>(blk.minGap) > bound + kSlack) return -1;
+            }
+        }
+        // Cheap next: the bound over the whole casting mesh; per block only where it decides something.
         const double allMoved = anchorMotion(X_TC, blk.anchor, cache).allMoved;
         double moved = allMoved;
         if (allMoved < blk.validFor) {

@@ -130,6 +130,10 @@ struct MeshRayCache {
         SimTK::Vec3 dp;           // p_now - p_anchor
         double dRnorm = 0;        // 2-norm bound of dR (rotationChange)
         double allMoved = 0;      // motion bound of every casting segment point since the anchor
+        // allMoved as last computed (+inf: never) and MeshRayCache::stepSum then: allMoved now is at most
+        // movedAt + (stepSum now - stepSumAt) kStepUnit (triangle inequality over the calls in between).
+        double movedAt = SimTK::Infinity;
+        long long stepSumAt = 0;
         // Blocks leaving this anchor in call successorCall were rebuilt at anchor `successor` (-1: at the call's
         // own pose), a pose extrapolated ahead along the motion from this anchor to that call's pose.
         long long successorCall = -1;
@@ -168,6 +172,12 @@ struct MeshRayCache {
     std::vector<Block> blocks;
     std::vector<Anchor> anchors;  // slots with users == 0 are free
     long long calls = 0;
+    // Sum over the calls of the motion bound of every casting segment point from the previous call's pose, in
+    // units of kStepUnit (each rounded up, so the sum is exact and an upper bound); the previous pose.
+    static constexpr double kStepUnit = 1e-12;  // m
+    long long stepSum = 0;
+    bool haveLastPose = false;
+    SimTK::Transform X_TC_last;
     int callAnchor = -1;  // anchor made in the current call, if any
     std::vector<int> leafScratch;
     std::vector<int> frontier, stack;  // rebuild scratch: a block's BVH frontier, a segment's descent stack
