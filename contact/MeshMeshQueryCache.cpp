@@ -181,6 +181,7 @@ const MeshRayCache::Anchor& anchorMotion(const Transform& X_TC, int a, MeshRayCa
     MeshRayCache::Anchor& an = cache.anchors[a];
     if (an.stamp == cache.calls) return an;
     an.stamp = cache.calls;
+    ++cache.anchorUpdates;
     an.dR = X_TC.R().asMat33() - an.X_TC.R().asMat33();
     an.dp = X_TC.p() - an.X_TC.p();
     an.dRnorm = rotationChange(X_TC.R(), an.X_TC.R());
@@ -677,7 +678,10 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
             if (an.stamp != cache.calls) {
                 const double bound =
                     an.movedAt + static_cast<double>(cache.stepSum - an.stepSumAt) * MeshRayCache::kStepUnit;
-                if (bound < blk.validFor && static_cast<double>(blk.minGap) > bound + kSlack) return -1;
+                if (bound < blk.validFor && static_cast<double>(blk.minGap) > bound + kSlack) {
+                    ++cache.boundSkips;
+                    return -1;
+                }
             }
         }
         // Cheap next: the bound over the whole casting mesh; per block only where it decides something.

@@ -188,6 +188,9 @@ struct MeshRayCache {
     // Work of the list rebuilds since construction (diagnostics): BVH box tests (frontiers' and segments'),
     // prism tests, gap bounds.
     long long nodeTests = 0, prismTests = 0, gapTests = 0;
+    // Anchor motion terms computed, and near blocks shown valid with nothing to test by the accumulated bound
+    // (Anchor::movedAt) without them, since construction (diagnostics).
+    long long anchorUpdates = 0, boundSkips = 0;
     int lastNearBlocks = 0, lastExactTests = 0;
 
     // Forgets every list and classification (the next call is cold); the target BVH is kept.

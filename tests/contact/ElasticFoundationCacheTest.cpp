@@ -354,6 +354,153 @@ TEST(ElasticFoundationCache, SplitSegmentsWarmEqualsColdAndBruteForceWithHitsBey
     EXPECT_EQ(warm.cache.parts, 2);
 }
 
+// A near block skips its anchor's motion terms when the anchor's last computed motion plus the whole casting mesh's
+// motion bounds of the calls since show it valid with nothing to test (Anchor::movedAt, MeshRayCache::stepSum).
+// Solver-like calls: at each step of a slide from 0.6 mm clear into 0.2 mm overlap (0.3 mm forward, 0.5 deg turn:
+// less than the far margin in all, so no reclassification refreshes the anchors), the step's pose and four
+// perturbations of 2 um and 2e-5 rad around it, as a finite-difference Jacobian. Warm == cold bit for bit at
+// every call, and the bound did decide for some blocks.
+TEST(ElasticFoundationCache, AccumulatedAnchorBoundWarmEqualsColdOverSolverLikeCalls) {
+    const Implant& c = implant();
+    ElasticFoundationOptions opt;
+    MeshOverlapWorkspace warm;
+    EfContactResult rWarm;
+    int calls = 0, inContact = 0;
+    for (int k = 0; k <= 24; ++k) {
+        const double f = k / 24.0;
+        const Vec3 p = c.nominal + Vec3(0.3e-3 * f, -1.1e-3 + 0.8e-3 * f, 0);
+        const double turn = SimTK::convertDegreesToRadians(0.5) * f;
+        for (int j = 0; j < 5; ++j) {
+            const double h = j == 0 ? 0 : (j % 2 ? 1 : -1);
+            const Transform X(Rotation(turn + (j > 2 ? 2e-5 * h : 0), SimTK::ZAxis),
+                              p + Vec3(j <= 2 ? 2e-6 * h : 0, j > 2 ? 2e-6 * h : 0, 0));
+            MeshOverlapWorkspace cold;
+            EfContactResult rCold;
+            evaluateElasticFoundation(*c.insert, *c.femur, X, Transform(), opt, cold, rCold);
+            evaluateElasticFoundation(*c.insert, *c.femur, X, Transform(), opt, warm, rWarm);
+            expectSameOverlaps(warm, cold, calls);
+            expectSameResult(rWarm, rCold, calls);
+            ++calls;
+            if (!rCold.triangles.empty()) ++inContact;
+        }
+    }
+    std::printf("%d calls (%d in contact): anchor motion terms computed %lld times, blocks decided by the "
+                "accumulated bound %lld, block rebuilds %lld\n",
+                calls, inContact, warm.cache.anchorUpdates, warm.cache.boundSkips, warm.cache.blockRebuilds);
+    EXPECT_GE(inContact, 20);
+    EXPECT_LE(inContact, calls - 20);  // the slide started clear
+    EXPECT_EQ(warm.cache.classifications, 1);
+    EXPECT_GT(warm.cache.boundSkips, 1000);
+}
+
+// The distance from the segment o + s dir, s in [lo, hi], to triangle T (convex in s: golden-section search on the
+// exact closest point, to ~1e-15 m).
+double segmentTriangleDistance(const MeshScene::Triangle& T, const Vec3& o, const Vec3& dir, double lo, double hi) {
+    auto dist = [&](double s) {
+        const Vec3 p = o + s * dir;
+        Vec3 w;
+        return (closestPointOnTriangle(p, T.a, T.b, T.c, w) - p).norm();
+    };
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    double a = lo, b = hi;
+    double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = dist(x1), f2 = dist(x2);
+    for (int it = 0; it < 80; ++it) {
+        if (f1 < f2) {
+            b = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = b - g * (b - a);
+            f1 = dist(x1);
+        } else {
+            a = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = a + g * (b - a);
+            f2 = dist(x2);
+        }
+    }
+    return std::min({f1, f2, dist(lo), dist(hi)});
+}
+
+// What makes a block's lists valid (MeshMeshQueryCache.h): every target triangle left out of them is at least
+// validFor from each of the block's segments at its anchor pose. Checked by brute force over all target triangles
+// for every near block without entries (validFor from the search beyond the margin, which starts at the last
+// rebuild's nearest unlisted triangle, Block::witness) at two poses of a slide into contact from 2 mm clear;
+// where a block has a witness and validFor is above the margin, validFor is the witness's gap (less kSlack).
+TEST(ElasticFoundationCache, ClearBlocksAreAtLeastValidForFromEveryTargetTriangle) {
+    const Implant& c = implant();
+    ElasticFoundationOptions opt;
+    const int nt = c.femur->triangleCount();
+    std::vector<RayTargetTriangle> tri(nt);
+    std::vector<Vec3> boxLo(nt), boxHi(nt);
+    for (int k = 0; k < nt; ++k) {
+        const MeshScene::Triangle& T = c.femur->triangle(k);
+        tri[k] = prepareRayTarget(T);
+        for (int d = 0; d < 3; ++d) {
+            boxLo[k][d] = std::min({T.a[d], T.b[d], T.c[d]});
+            boxHi[k][d] = std::max({T.a[d], T.b[d], T.c[d]});
+        }
+    }
+    MeshOverlapWorkspace warm;
+    EfContactResult r;
+    int checked = 0, byWitness = 0, closeCalls = 0;
+    for (int k = 0; k <= 40; ++k) {
+        const double f = k / 40.0;
+        const Transform X(Rotation(SimTK::convertDegreesToRadians(3.0) * f, SimTK::ZAxis),
+                          c.nominal + Vec3(2.4e-3 * f, -2.5e-3 * (1 - f), 0));
+        evaluateElasticFoundation(*c.insert, *c.femur, X, Transform(), opt, warm, r);
+        if (k != 15 && k != 35) continue;
+        const MeshRayCache& cache = warm.cache;
+        const MeshCullData& cd = warm.casting;
+        for (int b = 0; b < static_cast<int>(cache.blocks.size()); ++b) {
+            const MeshRayCache::Block& blk = cache.blocks[b];
+            if (!blk.near || !blk.entries.empty()) continue;
+            const RigidMap map_TC(cache.anchors[blk.anchor].X_TC);
+            const int part = b / cache.rayBlocks;
+            const int begin = (b % cache.rayBlocks) * cache.blockSize;
+            const int end = std::min(static_cast<int>(cd.order.size()), begin + cache.blockSize);
+            bool witnessGives = false;  // validFor is the witness's gap to one of the segments, less kSlack
+            for (int i = begin; i < end; ++i) {
+                if (cd.normalOrdered_M[i] == Vec3(0)) continue;
+                const Vec3 o = map_TC.apply(cd.centreOrdered_M[i]), dir = -map_TC.rotate(cd.normalOrdered_M[i]);
+                const double sLo = cache.partLo[part], sHi = cache.partHi[part];
+                if (blk.witness >= 0) {
+                    const double gap = segmentTriangleGap(tri[blk.witness], o, dir, sLo, sHi);
+                    if (std::abs(gap - 1e-10 - blk.validFor) < 1e-15) witnessGives = true;
+                }
+                Vec3 segLo, segHi;  // the segment's bounds: their distance to a triangle's box is a lower bound
+                for (int d = 0; d < 3; ++d) {
+                    segLo[d] = std::min(o[d] + sLo * dir[d], o[d] + sHi * dir[d]);
+                    segHi[d] = std::max(o[d] + sLo * dir[d], o[d] + sHi * dir[d]);
+                }
+                for (int t = 0; t < nt; ++t) {
+                    if (tri[t].n == Vec3(0)) continue;
+                    double boxGap2 = 0;
+                    for (int d = 0; d < 3; ++d) {
+                        const double e = std::max({0.0, boxLo[t][d] - segHi[d], segLo[d] - boxHi[t][d]});
+                        boxGap2 += e * e;
+                    }
+                    if (boxGap2 >= blk.validFor * blk.validFor) continue;
+                    const double gap = segmentTriangleGap(tri[t], o, dir, sLo, sHi);
+                    if (gap >= blk.validFor) continue;  // the gap is a lower bound of the distance
+                    ++closeCalls;
+                    ASSERT_GE(segmentTriangleDistance(c.femur->triangle(t), o, dir, sLo, sHi), blk.validFor)
+                        << "pose " << k << " block " << b << " triangle " << t;
+                }
+            }
+            ++checked;
+            if (blk.witness >= 0 && blk.validFor > opt.cache_margin + 1e-9) {
+                EXPECT_TRUE(witnessGives) << "pose " << k << " block " << b;
+                ++byWitness;
+            }
+        }
+    }
+    std::printf("clear near blocks checked %d (validFor from a witness: %d), triangles within validFor "
+                "by box and gap bound (distance computed): %d\n", checked, byWitness, closeCalls);
+    EXPECT_GT(checked, 100);
+    EXPECT_GT(byWitness, 50);
+}
+
 // The cached exact cast against the Embree-ray reference (float ray traversal choosing the hit triangle, depth
 // recomputed in double): the same casting triangles in contact up to rays that graze an edge, the same depths
 // where both hit the same triangle, and totals within 1e-4.
