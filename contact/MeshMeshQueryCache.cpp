@@ -37,13 +37,20 @@ bool boxesOverlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3&
 struct Segment {
     Vec3 o, dir, inv;
     double s0, s1;
+    bool finiteInv = true;  // every reciprocal finite (false only for a sub-normal direction component)
     Segment(const Vec3& o_, const Vec3& dir_, double lo, double hi) : o(o_), dir(dir_), s0(lo), s1(hi) {
-        for (int k = 0; k < 3; ++k) inv[k] = dir[k] != 0 ? 1.0 / dir[k] : 0.0;
+        for (int k = 0; k < 3; ++k) {
+            inv[k] = dir[k] != 0 ? 1.0 / dir[k] : 0.0;
+            if (!std::isfinite(inv[k])) finiteInv = false;
+        }
     }
 };
 
-// Whether the segment meets box [lo, hi] grown by `grow` (slab test).
-bool segmentMeetsBox(const Segment& g, const Vec3& lo, const Vec3& hi, double grow) {
+// Whether the segment meets box [lo, hi] grown by `grow` (slab test). The interval is clipped by all three slabs
+// before the one comparison (clipping only shrinks it, so an early exit would give the same answer), with min and
+// max instead of branches that the descents mispredict (with finite reciprocals, where no slab bound is NaN;
+// otherwise as first written, with the swap and the early exit).
+bool segmentMeetsBoxWithSwaps(const Segment& g, const Vec3& lo, const Vec3& hi, double grow) {
     double s0 = g.s0, s1 = g.s1;
     for (int k = 0; k < 3; ++k) {
         const double a = lo[k] - grow, b = hi[k] + grow;
@@ -58,6 +65,21 @@ bool segmentMeetsBox(const Segment& g, const Vec3& lo, const Vec3& hi, double gr
         if (s0 > s1) return false;
     }
     return true;
+}
+bool segmentMeetsBox(const Segment& g, const Vec3& lo, const Vec3& hi, double grow) {
+    if (!g.finiteInv) return segmentMeetsBoxWithSwaps(g, lo, hi, grow);
+    double s0 = g.s0, s1 = g.s1;
+    for (int k = 0; k < 3; ++k) {
+        const double a = lo[k] - grow, b = hi[k] + grow;
+        if (g.dir[k] == 0) {
+            if (g.o[k] < a || g.o[k] > b) return false;
+            continue;
+        }
+        const double t0 = (a - g.o[k]) * g.inv[k], t1 = (b - g.o[k]) * g.inv[k];
+        s0 = std::max(s0, std::min(t0, t1));
+        s1 = std::min(s1, std::max(t0, t1));
+    }
+    return s0 <= s1;
 }
 
 // AABB in frame A of box [lo, hi] given in frame B (exact for the box's corners up to rounding).
