@@ -60,6 +60,9 @@ KneeEquilibriumReport KneeEquilibriumSolver::solve(const SimTK::Vec6& tibia_gues
     second.eq.relaxed = true;
     second.eq.iterations += first.eq.iterations;
     second.eq.evaluations += first.eq.evaluations;
+    second.total_iterations = first.total_iterations = second.eq.iterations;
+    second.total_evaluations = first.total_evaluations = second.eq.evaluations;
+    second.total_solves = first.total_solves = 2;
     if (!second.eq.converged) second.eq.message += " (also after damped relaxation)";
     if (second.eq.converged || second.eq.residual_force_N < first.eq.residual_force_N) return second;
     first.eq.message += " (also after damped relaxation)";
@@ -118,6 +121,9 @@ KneeEquilibriumReport KneeEquilibriumSolver::newton(const SimTK::Vec6& tibia_gue
     rep.eq.iterations = nr.iterations;
     rep.eq.evaluations = nr.evaluations;
     rep.eq.message = nr.message;
+    rep.total_iterations = nr.iterations;
+    rep.total_evaluations = nr.evaluations;
+    rep.total_solves = 1;
     apply(nr.x, flexion_q);
     rep.tibia_q = knee_.tibiaQ();
     rep.eq.q = knee_.patellaQ();
@@ -175,10 +181,14 @@ KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bo
     SimTK::Vec6 pat = patellaPoseToQ(d.patella_initial, d.side);
     double quad = d.quadriceps.force_N;
     KneeEquilibriumReport rep;
+    int evaluations = 0, iterations = 0, solves = 0;
     for (int i = 0; i <= steps; ++i) {
         const double a = from + (flexion - from) * i / steps;
         tib[0] = tibiaPoseToQ(tibiaPoseAt(d.tibia_path, a), d.side)[0];
         rep = solver.solve(tib, pat, quad);
+        rep.total_evaluations = evaluations += rep.total_evaluations;
+        rep.total_iterations = iterations += rep.total_iterations;
+        rep.total_solves = solves += rep.total_solves;
         if (!rep.eq.converged) return rep;
         tib = rep.tibia_q;
         pat = rep.eq.q;
@@ -228,10 +238,17 @@ StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEqui
         }
         tq[0] = a * knee.tibiaFlexionSign();
         KneeEquilibriumReport rep = solver.solve(tq, pq, fq);
+        const auto count = [&table](const KneeEquilibriumReport& r) {
+            table.evaluations += r.total_evaluations;
+            table.iterations += r.total_iterations;
+            table.solves += r.total_solves;
+        };
+        count(rep);
         if (!rep.eq.converged && havePrev2) {  // the predictor overshot (a kink in the path): from the neighbour
             SimTK::Vec6 t = prev.tibia_q;
             t[0] = tq[0];
             const KneeEquilibriumReport again = solver.solve(t, prev.eq.q, prev.quadriceps_force_N);
+            count(again);
             if (again.eq.converged || again.eq.residual_force_N < rep.eq.residual_force_N) rep = again;
         }
         if (!rep.eq.converged) {

@@ -20,6 +20,9 @@ struct KneeEquilibriumReport {
     EquilibriumReport eq;          // over all unknowns; eq.q is the patella's solution (or best pose)
     SimTK::Vec6 tibia_q;           // the tibia's coordinates (flexion as given)
     double quadriceps_force_N = 0; // solved, or as given
+    // Work of every Newton solve that led to this report (continuation steps and retries included; eq's counts
+    // are the last solve's): residual evaluations, iterations, solves.
+    int total_evaluations = 0, total_iterations = 0, total_solves = 0;
 };
 
 class KneeEquilibriumSolver {
@@ -83,6 +86,7 @@ int continuationSteps(double span_rad, double step_rad);
 struct StaticQuadricepsTable {
     std::vector<double> flexion, force, quadriceps_length;
     std::string stopped;  // empty when the whole range was solved
+    int evaluations = 0, iterations = 0, solves = 0;  // Newton work of all the table's solves (retries included)
 };
 StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEquilibriumReport& start, double from,
                                                  double to, double step_rad,
