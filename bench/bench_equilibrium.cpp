@@ -2,7 +2,8 @@
 // Challenge DM knee (DM.osim where it lies; skipped without it): the starting equilibrium at 10 deg
 // (solveKneeEquilibriumAt, quadriceps force unknown), the static quadriceps table 10 -> 80 deg on the activity's grid
 // and the solve at 80 deg from the table's last solution, as SeatedExtension::run does them (gravity along -X).
-// Counters (deterministic): residual evaluations and Newton iterations of each phase. The model build is not timed.
+// Counters: residual evaluations and Newton iterations of each phase (deterministic), and the thread CPU time of the
+// start and of the table (per iteration; use --benchmark_min_time or repetitions). The model build is not timed.
 #include "engine/ModelFile.h"
 #include "engine/ModelLoader.h"
 #include "engine/Units.h"
@@ -12,28 +13,49 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <ctime>
 #include <memory>
 #include <string>
+#include <vector>
 
 using namespace trochlea;
 
 namespace {
 
+double threadCpuSeconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
 void seatedStaticSolves(benchmark::State& st, const ModelDescription& d) {
     const double lo = units::deg(10), hi = units::deg(80);
     KneeEquilibriumReport start, end;
+    std::vector<double> startCpu, tableCpu;
     StaticQuadricepsTable table;
     for (auto _ : st) {
         st.PauseTiming();
         auto knee = std::make_unique<KneeModel>(d);
         knee->setGravity(SimTK::Vec3(-d.gravity_F.norm(), 0, 0));
         st.ResumeTiming();
+        const double t0 = threadCpuSeconds();
         start = solveKneeEquilibriumAt(*knee, lo, true);
+        const double t1 = threadCpuSeconds();
         if (!start.eq.converged) {
             st.SkipWithError("the start at 10 deg did not converge");
             return;
         }
         table = solveStaticQuadricepsTable(*knee, start, lo, hi, units::deg(SeatedExtension::kTableStepDeg));
+        const double t2 = threadCpuSeconds();
+        startCpu.push_back(t1 - t0);
+        tableCpu.push_back(t2 - t1);
         if (!table.stopped.empty()) {
             st.SkipWithError(table.stopped.c_str());
             return;
@@ -47,6 +69,8 @@ void seatedStaticSolves(benchmark::State& st, const ModelDescription& d) {
         knee.reset();
         st.ResumeTiming();
     }
+    st.counters["start_cpu_ms"] = 1e3 * median(startCpu);
+    st.counters["table_cpu_ms"] = 1e3 * median(tableCpu);
     st.counters["start_evaluations"] = start.total_evaluations;
     st.counters["start_iterations"] = start.total_iterations;
     st.counters["start_solves"] = start.total_solves;

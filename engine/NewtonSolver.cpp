@@ -41,9 +41,17 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
         return res;
     }
 
+    const bool broyden = opt.jacobian == NewtonJacobian::Broyden;
     Eigen::MatrixXd J(n, n);  // scaled Jacobian: d(r/rs)/d(x/xs)
     double lambda = 1e-8;     // Levenberg-Marquardt damping, relative to diag(J^T J)
-    bool needJacobian = true;
+    bool needJacobian = true; // forward differences at x before the next step
+    bool fresh = false;       // J is the forward-difference Jacobian at x (always so without Broyden)
+    if (broyden && opt.initial_jacobian.rows() == n && opt.initial_jacobian.cols() == n &&
+        opt.initial_jacobian.allFinite()) {
+        J = opt.initial_jacobian;
+        needJacobian = false;
+    }
+    bool haveJacobian = !needJacobian;
     for (int it = 0; it < opt.max_iterations; ++it) {
         if (norm < opt.tolerance) {
             res.converged = true;
@@ -60,11 +68,18 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
                 ++res.evaluations;
                 J.col(j) = (rPert - r).cwiseQuotient(rs) * (xs[j] / h);
             }
+            ++res.jacobians;
+            haveJacobian = true;
             needJacobian = false;
+            fresh = true;
         }
         if (opt.step_tolerance > 0) {
             const Eigen::VectorXd dyNewton = J.fullPivLu().solve(-r.cwiseQuotient(rs));
             if (dyNewton.allFinite() && dyNewton.cwiseAbs().maxCoeff() < opt.step_tolerance) {
+                if (!fresh) {  // an updated Jacobian's prediction: judged again with forward differences
+                    needJacobian = true;
+                    continue;
+                }
                 res.converged = true;
                 res.message = "converged (predicted correction below the step tolerance)";
                 break;
@@ -72,7 +87,7 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
         }
         const Eigen::VectorXd g = J.transpose() * r.cwiseQuotient(rs);
         const Eigen::MatrixXd JtJ = J.transpose() * J;
-        bool accepted = false;
+        bool accepted = false, stale = false;
         for (int tries = 0; tries < 30 && !accepted; ++tries) {
             Eigen::MatrixXd A = JtJ;
             for (Eigen::Index i = 0; i < n; ++i) A(i, i) += lambda * std::max(JtJ(i, i), 1e-12);
@@ -88,13 +103,24 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
             ++res.evaluations;
             const double phiTrial = merit(rTrial, rs);
             if (std::isfinite(phiTrial) && phiTrial < phi) {
+                const double normTrial = scaledNorm(rTrial, rs);
+                if (broyden) {
+                    const Eigen::VectorXd dr = (rTrial - r).cwiseQuotient(rs);
+                    J += (dr - J * dy) * (dy.transpose() / dy.squaredNorm());
+                    fresh = false;
+                    needJacobian = normTrial > opt.broyden_refresh_ratio * norm;
+                } else {
+                    needJacobian = true;
+                }
                 x = xTrial;
                 r = rTrial;
                 phi = phiTrial;
-                norm = scaledNorm(r, rs);
+                norm = normTrial;
                 lambda = std::max(lambda * 0.1, 1e-12);
                 accepted = true;
-                needJacobian = true;
+            } else if (!fresh) {  // an updated Jacobian led astray: refresh it before damping the step more
+                stale = true;
+                break;
             } else {
                 lambda = std::max(lambda * 10, 1e-6);
             }
@@ -103,11 +129,16 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
             res.residual_norm = norm;
             res.x = x;
         }
+        if (stale) {
+            needJacobian = true;
+            continue;
+        }
         if (!accepted) {
             res.message = "no step reduces the residual (local minimum of the residual norm)";
             break;
         }
     }
+    if (haveJacobian) res.jacobian = J;  // empty when none was computed or given
     if (norm < res.residual_norm || res.converged) {
         res.residual_norm = norm;
         res.x = x;

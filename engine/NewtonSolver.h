@@ -1,5 +1,6 @@
 // Damped Newton-Raphson (Levenberg-Marquardt) for square nonlinear systems r(x) = 0 with a finite-difference
-// Jacobian, step limit and scaling. Units are the caller's: x_scale and r_scale make them comparable.
+// Jacobian (optionally kept up to date by Broyden's rank-one updates between refreshes), step limit and scaling.
+// Units are the caller's: x_scale and r_scale make them comparable.
 #pragma once
 
 #include <Eigen/Dense>
@@ -8,6 +9,14 @@
 #include <string>
 
 namespace trochlea {
+
+// How the Jacobian follows the iterates. FiniteDifference: recomputed by forward differences (n evaluations) at
+// every accepted point. Broyden: forward differences at the first point (or `initial_jacobian`), then Broyden's
+// rank-one update J += (dr - J dx) dx^T / (dx^T dx) from each accepted step (no evaluations); refreshed by forward
+// differences when a step with an updated Jacobian is not accepted, when an accepted step cuts the residual norm
+// by less than broyden_refresh_ratio, and before the step-tolerance test may end the solve. Convergence is judged
+// on the residual itself either way, so both stop at the same tolerance.
+enum class NewtonJacobian { FiniteDifference, Broyden };
 
 struct NewtonOptions {
     int max_iterations = 60;
@@ -20,15 +29,22 @@ struct NewtonOptions {
     double step_tolerance = 0;
     Eigen::VectorXd x_scale;       // typical size of each unknown (empty: all 1)
     Eigen::VectorXd r_scale;       // typical size of each residual (empty: all 1)
+    NewtonJacobian jacobian = NewtonJacobian::FiniteDifference;
+    double broyden_refresh_ratio = 0.5;  // Broyden: refresh when max|r/rs| falls by less than this factor in a step
+    // Broyden: a scaled Jacobian d(r/rs)/d(x/xs) (n x n) to start from instead of forward differences at x0, e.g.
+    // the last one of the previous continuation step (NewtonResult::jacobian). Empty: forward differences.
+    Eigen::MatrixXd initial_jacobian;
 };
 
 struct NewtonResult {
     bool converged = false;
     int iterations = 0;
-    int evaluations = 0;
+    int evaluations = 0;           // residual evaluations, the finite-difference ones included
+    int jacobians = 0;             // finite-difference Jacobians computed (n evaluations each)
     double residual_norm = 0;      // max_i |r_i / r_scale_i| at x
     Eigen::VectorXd x;             // the solution, or the best point found
     std::string message;           // why it stopped
+    Eigen::MatrixXd jacobian;      // the scaled Jacobian d(r/rs)/d(x/xs) last used (Broyden: updated to the last x)
 };
 
 // r(x) into r (already sized). Must be deterministic.

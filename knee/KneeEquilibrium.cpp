@@ -34,6 +34,7 @@ KneeEquilibriumSolver::KneeEquilibriumSolver(KneeModel& knee, bool quadricepsUnk
     options_.tolerance = 1e-6;  // 1e-6 N and 1e-8 N m
     options_.max_iterations = 200;
     options_.max_step = 2.0;    // 2 mm, 0.02 rad or 20 N per step
+    options_.jacobian = NewtonJacobian::Broyden;
 }
 
 void KneeEquilibriumSolver::apply(const Eigen::VectorXd& x, double flexion_q) {
@@ -94,27 +95,59 @@ void KneeEquilibriumSolver::relax(const SimTK::Vec6& tibia_guess, const SimTK::V
     knee_.setPatellaQ(p);
 }
 
+void KneeEquilibriumSolver::residual(const Eigen::VectorXd& x, double flexion_q, Eigen::VectorXd& r) {
+    apply(x, flexion_q);
+    SimTK::Vec6 ft, fp;
+    knee_.calcGeneralizedForces(ft, fp);
+    for (int i = 0; i < 5; ++i) r[i] = ft[i + 1];
+    for (int i = 0; i < 6; ++i) r[5 + i] = fp[i];
+    if (quadricepsUnknown_) {
+        // A negative force is not a quadriceps: below zero the residual keeps growing so Newton turns back.
+        r[11] = ft[0] + (x[11] < 0 ? -x[11] * 1e-3 : 0.0);
+    }
+}
+
+bool KneeEquilibriumSolver::predict(double flexion_q, SimTK::Vec6& tibia_guess, SimTK::Vec6& patella_guess,
+                                    double& quadriceps_guess_N) {
+    const int n = unknowns();
+    if (lastX_.size() != n || lastJacobian_.rows() != n) return false;
+    if (!quadricepsUnknown_) knee_.setQuadricepsForce(quadriceps_guess_N);
+    constexpr double h = 1e-4;  // rad of flexion
+    const double dq = flexion_q - lastFlexion_q_;
+    Eigen::VectorXd r0(n), r1(n);
+    residual(lastX_, lastFlexion_q_ + (dq < 0 ? -h : h), r1);
+    residual(lastX_, lastFlexion_q_, r0);
+    const Eigen::VectorXd drScaled = (r1 - r0).cwiseQuotient(options_.r_scale) / (dq < 0 ? -h : h);
+    const Eigen::VectorXd dyPerRad = lastJacobian_.fullPivLu().solve(-drScaled);
+    if (!dyPerRad.allFinite()) return false;
+    const Eigen::VectorXd x = lastX_ + dyPerRad.cwiseProduct(options_.x_scale) * dq;
+    tibia_guess = SimTK::Vec6(flexion_q, x[0], x[1], x[2], x[3], x[4]);
+    patella_guess = SimTK::Vec6(x[5], x[6], x[7], x[8], x[9], x[10]);
+    if (quadricepsUnknown_) quadriceps_guess_N = std::max(0.0, x[11]);
+    return true;
+}
+
 KneeEquilibriumReport KneeEquilibriumSolver::newton(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
                                                     double quadriceps_guess_N) {
     const int n = unknowns();
     const double flexion_q = tibia_guess[0];
     if (!quadricepsUnknown_) knee_.setQuadricepsForce(quadriceps_guess_N);
-    auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) {
-        apply(x, flexion_q);
-        SimTK::Vec6 ft, fp;
-        knee_.calcGeneralizedForces(ft, fp);
-        for (int i = 0; i < 5; ++i) r[i] = ft[i + 1];
-        for (int i = 0; i < 6; ++i) r[5 + i] = fp[i];
-        if (quadricepsUnknown_) {
-            // A negative force is not a quadriceps: below zero the residual keeps growing so Newton turns back.
-            r[11] = ft[0] + (x[11] < 0 ? -x[11] * 1e-3 : 0.0);
-        }
-    };
+    auto residual = [&](const Eigen::VectorXd& x, Eigen::VectorXd& r) { this->residual(x, flexion_q, r); };
     Eigen::VectorXd x0(n);
     for (int i = 0; i < 5; ++i) x0[i] = tibia_guess[i + 1];
     for (int i = 0; i < 6; ++i) x0[5 + i] = patella_guess[i];
     if (quadricepsUnknown_) x0[11] = quadriceps_guess_N;
-    const NewtonResult nr = solveNewton(residual, x0, options_);
+    NewtonOptions opt = options_;
+    if (reuseJacobian_) opt.initial_jacobian = lastJacobian_;
+    const NewtonResult nr = solveNewton(residual, x0, opt);
+    if (nr.converged && nr.jacobian.rows() == n) {
+        lastJacobian_ = nr.jacobian;
+        lastX_ = nr.x;
+        lastFlexion_q_ = flexion_q;
+    } else {
+        lastJacobian_.resize(0, 0);
+        lastX_.resize(0);
+    }
 
     KneeEquilibriumReport rep;
     rep.eq.converged = nr.converged;
@@ -185,7 +218,23 @@ KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bo
     for (int i = 0; i <= steps; ++i) {
         const double a = from + (flexion - from) * i / steps;
         tib[0] = tibiaPoseToQ(tibiaPoseAt(d.tibia_path, a), d.side)[0];
-        rep = solver.solve(tib, pat, quad);
+        // From the second step on, the last solution moved along its tangent; from the last solution itself
+        // when that solve fails (the relaxation only then).
+        SimTK::Vec6 ptib = tib, ppat = pat;
+        double pquad = quad;
+        if (i > 0 && solver.predict(tib[0], ptib, ppat, pquad)) {
+            solver.setRelaxOnFailure(false);
+            rep = solver.solve(ptib, ppat, pquad);
+            solver.setRelaxOnFailure(true);
+            if (!rep.eq.converged) {
+                evaluations += rep.total_evaluations;
+                iterations += rep.total_iterations;
+                solves += rep.total_solves;
+                rep = solver.solve(tib, pat, quad);
+            }
+        } else {
+            rep = solver.solve(tib, pat, quad);
+        }
         rep.total_evaluations = evaluations += rep.total_evaluations;
         rep.total_iterations = iterations += rep.total_iterations;
         rep.total_solves = solves += rep.total_solves;
@@ -207,6 +256,7 @@ int continuationSteps(double span_rad, double step_rad) {
 StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEquilibriumReport& start, double from,
                                                  double to, double step_rad, const std::function<bool()>& stop) {
     KneeEquilibriumSolver solver(knee, true);
+    solver.setReuseJacobian(true);
     const int n = continuationSteps(to - from, step_rad);
     struct Row {
         double flexion, force, length;

@@ -42,9 +42,18 @@ public:
     // Whether a stalled Newton is followed by the damped relaxation and a second Newton (default true). Off, a
     // failed solve costs Newton's iterations only (the relaxation can take seconds, e.g. with muscles pulling).
     void setRelaxOnFailure(bool relax) { relaxOnFailure_ = relax; }
+    // The last converged solve's solution moved to the tibial flexion coordinate flexion_q along its tangent,
+    // dx/dflexion = -J^-1 dr/dflexion (J: that solve's last Jacobian; dr/dflexion by a forward difference of 1e-4
+    // rad at the solution, two residual evaluations): a first-order predictor for a continuation step. False (and
+    // the guesses untouched) without a converged solve, or when the tangent is not finite. Moves the knee's state.
+    bool predict(double flexion_q, SimTK::Vec6& tibia_guess, SimTK::Vec6& patella_guess, double& quadriceps_guess_N);
+    // Whether a solve starts from the last converged solve's Jacobian (Broyden-updated to its solution) instead of
+    // forward differences at its guess (default false), e.g. along a continuation in small steps.
+    void setReuseJacobian(bool reuse) { reuseJacobian_ = reuse; }
 
 private:
     void apply(const Eigen::VectorXd& x, double flexion_q);
+    void residual(const Eigen::VectorXd& x, double flexion_q, Eigen::VectorXd& r);
     KneeEquilibriumReport newton(const SimTK::Vec6& tibia_guess, const SimTK::Vec6& patella_guess,
                                  double quadriceps_guess_N);
     // Damped motion from the guess with flexion held; leaves the knee at rest where it settled.
@@ -56,6 +65,10 @@ private:
     std::function<void(double)> applyUnknown_;
     double unknown_N_ = 0;  // the last unknown force applied (through applyUnknown_)
     bool relaxOnFailure_ = true;
+    bool reuseJacobian_ = false;
+    Eigen::MatrixXd lastJacobian_;  // scaled (NewtonOptions::initial_jacobian) at the last converged solution
+    Eigen::VectorXd lastX_;         // the last converged solution's unknowns (empty: none)
+    double lastFlexion_q_ = 0;      // and its flexion coordinate
 };
 
 }  // namespace trochlea

@@ -119,3 +119,146 @@ TEST(NewtonSolver, StepToleranceEndsAtAJumpThatStraddlesZero) {
 }
 
 }  // namespace
+
+namespace {
+
+using trochlea::NewtonJacobian;
+
+NewtonOptions broydenOptions(double tolerance) {
+    NewtonOptions opt;
+    opt.tolerance = tolerance;
+    opt.jacobian = NewtonJacobian::Broyden;
+    return opt;
+}
+
+// The linear spring chain of the first test: a linear residual's forward-difference Jacobian is exact up to rounding,
+// so Broyden's first step is Newton's and lands on the hand solution; one Jacobian, no refresh.
+TEST(NewtonSolverBroyden, LinearSpringChainInOneStep) {
+    const double k[4] = {100, 200, 300, 400};
+    const double f[3] = {1, 2, 3};
+    auto r = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+        out[0] = -k[0] * x[0] + k[1] * (x[1] - x[0]) + f[0];
+        out[1] = -k[1] * (x[1] - x[0]) + k[2] * (x[2] - x[1]) + f[1];
+        out[2] = -k[2] * (x[2] - x[1]) - k[3] * x[2] + f[2];
+    };
+    const double det = 50000000.0;  // Cramer's rule, as above
+    const Eigen::Vector3d exact((1 * (500 * 700 - 300 * 300) + 200 * (2 * 700 + 300 * 3)) / det,
+                                (300 * (2 * 700 + 3 * 300) + 200 * (1 * 700)) / det,
+                                (300 * (500 * 3 + 300 * 2) + 200 * (-200 * 3) + 1 * (200 * 300)) / det);
+    const auto res = solveNewton(r, Eigen::VectorXd::Zero(3), broydenOptions(1e-12));
+    ASSERT_TRUE(res.converged) << res.message;
+    EXPECT_LE((res.x - exact).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(res.jacobians, 1);
+    EXPECT_LE(res.iterations, 2);
+    EXPECT_EQ(res.evaluations, 1 + 3 + res.iterations);  // r(x0), three differences, one trial per iteration
+}
+
+// With the exact Jacobian of a linear system given as initial_jacobian (scaled: d(r/rs)/d(x/xs)), the solve needs
+// no finite differences at all: each trial step cuts the error by the Levenberg-Marquardt damping's 1e-8, so two
+// steps reach the root to rounding. Here r = A x - b with x_scale 0.5, r_scale 2.
+TEST(NewtonSolverBroyden, GivenExactJacobianNeedsNoDifferences) {
+    Eigen::Matrix2d A;
+    A << 4, 1, 2, 3;
+    const Eigen::Vector2d b(1, 2);
+    auto r = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) { out = A * x - b; };
+    NewtonOptions opt = broydenOptions(1e-12);
+    opt.x_scale = Eigen::Vector2d::Constant(0.5);
+    opt.r_scale = Eigen::Vector2d::Constant(2.0);
+    opt.initial_jacobian = A * 0.5 / 2.0;
+    const auto res = solveNewton(r, Eigen::VectorXd::Zero(2), opt);
+    ASSERT_TRUE(res.converged) << res.message;
+    const Eigen::Vector2d exact((1 * 3 - 1 * 2) / 10.0, (4 * 2 - 2 * 1) / 10.0);  // det A = 10
+    EXPECT_LE((res.x - exact).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_EQ(res.jacobians, 0);
+    EXPECT_LE(res.evaluations, 3);  // r(x0) and two trials
+}
+
+// A wrong initial Jacobian (the exact one's negative: every step goes uphill) is refreshed by forward differences
+// when its first step is not accepted, and the solve still reaches the root.
+TEST(NewtonSolverBroyden, WrongInitialJacobianIsRefreshed) {
+    Eigen::Matrix2d A;
+    A << 4, 1, 2, 3;
+    const Eigen::Vector2d b(1, 2);
+    auto r = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) { out = A * x - b; };
+    NewtonOptions opt = broydenOptions(1e-12);
+    opt.initial_jacobian = -A;
+    const auto res = solveNewton(r, Eigen::VectorXd::Zero(2), opt);
+    ASSERT_TRUE(res.converged) << res.message;
+    EXPECT_LE((res.x - Eigen::Vector2d(0.1, 0.6)).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_GE(res.jacobians, 1);
+}
+
+// Rosenbrock's function as a square system: r = (10 (x2 - x1^2), 1 - x1), single root (1, 1), from the classic
+// start (-1.2, 1). Broyden reaches it to the same tolerance as finite differences, with fewer Jacobians than
+// iterations (some steps use the rank-one update only).
+TEST(NewtonSolverBroyden, RosenbrockSystemReachesItsRoot) {
+    auto r = [](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+        out[0] = 10 * (x[1] - x[0] * x[0]);
+        out[1] = 1 - x[0];
+    };
+    const Eigen::Vector2d x0(-1.2, 1.0);
+    NewtonOptions fd;
+    fd.tolerance = 1e-10;
+    const auto a = solveNewton(r, x0, fd);
+    const auto b = solveNewton(r, x0, broydenOptions(1e-10));
+    ASSERT_TRUE(a.converged) << a.message;
+    ASSERT_TRUE(b.converged) << b.message;
+    // |r| < 1e-10 bounds the error: x1 = 1 - r1 exactly, x2 = x1^2 + r0 / 10.
+    EXPECT_NEAR(b.x[0], 1.0, 1e-10);
+    EXPECT_NEAR(b.x[1], 1.0, 3e-10);
+    EXPECT_NEAR(a.x[0], 1.0, 1e-10);
+    EXPECT_LT(b.jacobians, b.iterations);
+}
+
+// A stiff chain of five masses between two walls on hardening springs, tension t(e) = k (e + e^3 / c^2), k from
+// 1e2 to 1e6 N/m (four decades), c = 1 mm: the loads are made from a chosen displacement field x*, so x* is the
+// root by construction (the residual is strictly monotone, so it is the only one). Both Jacobian modes find it.
+TEST(NewtonSolverBroyden, StiffHardeningSpringChainFindsManufacturedRoot) {
+    const int n = 5;
+    const double k[n + 1] = {1e2, 1e6, 3e3, 1e5, 1e4, 5e2};
+    const double c = 1e-3;
+    const auto tension = [&](int i, double e) { return k[i] * (e + e * e * e / (c * c)); };
+    Eigen::VectorXd xStar(n);
+    xStar << 1e-3, 1.2e-3, -0.5e-3, 2e-3, 0.3e-3;
+    const auto net = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+        for (int i = 0; i < n; ++i) {
+            const double left = i == 0 ? x[0] : x[i] - x[i - 1];         // spring i stretch
+            const double right = i == n - 1 ? -x[i] : x[i + 1] - x[i];   // spring i + 1 stretch
+            out[i] = -tension(i, left) + tension(i + 1, right);
+        }
+    };
+    Eigen::VectorXd load(n);
+    net(xStar, load);  // the internal forces at x*; the external loads cancel them
+    auto r = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+        net(x, out);
+        out -= load;
+    };
+    for (const NewtonJacobian mode : {NewtonJacobian::FiniteDifference, NewtonJacobian::Broyden}) {
+        NewtonOptions opt;
+        opt.jacobian = mode;
+        opt.tolerance = 1e-9;  // in units of r_scale = 1 N
+        opt.x_scale = Eigen::VectorXd::Constant(n, 1e-3);
+        opt.max_iterations = 200;
+        const auto res = solveNewton(r, Eigen::VectorXd::Zero(n), opt);
+        ASSERT_TRUE(res.converged) << res.message;
+        // The softest spring pair around a mass is >= 600 N/m, so a residual below 1e-9 N is within 1e-11 m.
+        EXPECT_LE((res.x - xStar).cwiseAbs().maxCoeff(), 2e-11) << int(mode);
+    }
+}
+
+// The step tolerance is judged with a fresh Jacobian only: with Broyden the jump of the test above still ends the
+// solve beside the jump, and says so.
+TEST(NewtonSolverBroyden, StepToleranceAtAJumpWithFreshJacobian) {
+    const double a = 0.3;
+    auto r = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+        out[0] = 1e3 * (x[0] - a) + 1e-3 * std::pow(x[0] - a, 3) * 1e6 + (x[0] > a ? 1e-2 : -1e-2);
+    };
+    NewtonOptions opt = broydenOptions(1e-9);
+    opt.step_tolerance = 1e-4;
+    const auto res = solveNewton(r, Eigen::VectorXd::Constant(1, 0.0), opt);
+    EXPECT_TRUE(res.converged) << res.message;
+    EXPECT_NE(res.message.find("step tolerance"), std::string::npos);
+    EXPECT_NEAR(res.x[0], a, 1.1e-5);
+}
+
+}  // namespace
