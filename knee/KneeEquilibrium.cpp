@@ -34,7 +34,6 @@ KneeEquilibriumSolver::KneeEquilibriumSolver(KneeModel& knee, bool quadricepsUnk
     options_.tolerance = 1e-6;  // 1e-6 N and 1e-8 N m
     options_.max_iterations = 200;
     options_.max_step = 2.0;    // 2 mm, 0.02 rad or 20 N per step
-    options_.jacobian = NewtonJacobian::Broyden;
 }
 
 void KneeEquilibriumSolver::apply(const Eigen::VectorXd& x, double flexion_q) {
@@ -256,6 +255,11 @@ int continuationSteps(double span_rad, double step_rad) {
 StaticQuadricepsTable solveStaticQuadricepsTable(KneeModel& knee, const KneeEquilibriumReport& start, double from,
                                                  double to, double step_rad, const std::function<bool()>& stop) {
     KneeEquilibriumSolver solver(knee, true);
+    // Broyden updates from the previous step's Jacobian: the secant-predicted solves start close enough that rank-one
+    // updates replace most forward-difference Jacobians. DM, 35 steps of 2 deg: 130 -> 291 iterations, 1731 -> 836
+    // residual evaluations, thread CPU 0.59 -> 0.54 s (median of 3 interleaved); a residual at a new pose costs
+    // about six small perturbations, so the extra iterations eat most of what the skipped Jacobians save.
+    solver.options().jacobian = NewtonJacobian::Broyden;
     solver.setReuseJacobian(true);
     const int n = continuationSteps(to - from, step_rad);
     struct Row {

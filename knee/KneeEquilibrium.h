@@ -83,7 +83,9 @@ SimTK::Vec6 unloadedTibiaGuess(KneeModel& knee, const SimTK::Vec6& tibia_q, doub
 
 // The equilibrium at `flexion` (rad) reached by continuation from the model's reference flexion in steps of at most
 // 5 deg, the tibia starting on its path (unloaded as above, to 50 N) and the patella at the model's initial pose; with quadricepsUnknown the
-// quadriceps force is solved for at every step (guess: the model's force). Leaves the knee at the solution.
+// quadriceps force is solved for at every step (guess: the model's force). From the second step on, each solve starts
+// from the last solution moved along its tangent (KneeEquilibriumSolver::predict), and again from the last solution
+// itself when that fails. The report's total_* counts cover all steps. Leaves the knee at the solution.
 KneeEquilibriumReport solveKneeEquilibriumAt(KneeModel& knee, double flexion, bool quadricepsUnknown);
 
 // The number of equal continuation steps of at most step_rad (rad) that cover span_rad: ceil(|span| / step), but a
@@ -93,7 +95,8 @@ int continuationSteps(double span_rad, double step_rad);
 // The quadriceps force that holds each flexion in static equilibrium (12 unknowns), from `start` (solved at `from`)
 // by continuation toward `to` in continuationSteps(to - from, step_rad) equal steps, each solve starting from the
 // secant through the last two solutions (from the last one at the first step, and again when the secant's solve
-// fails); flexion ascending (rad), force in N. The table stops
+// fails), with Broyden updates of the previous step's Jacobian (NewtonJacobian::Broyden); flexion ascending (rad),
+// force in N. The table stops
 // early where a solve fails (`stopped` says where and why) or when `stop` returns true. Leaves the knee's state at
 // the last solution; call it with the knee at start's solution. quadriceps_length: the quadriceps line's calcPathLength (m) in each solution.
 struct StaticQuadricepsTable {
