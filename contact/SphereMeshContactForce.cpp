@@ -1,7 +1,9 @@
-// SphereMeshContactForce: query in the mesh frame, Hertz and Hunt-Crossley per region, equal and opposite forces.
+// SphereMeshContactForce: query in the mesh frame, Hertz and Hunt-Crossley per region or the distributed pressure
+// per triangle, equal and opposite forces.
 #include "contact/SphereMeshContactForce.h"
 
 #include "contact/HertzLaw.h"
+#include "contact/OverlapIntegral.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -26,8 +28,8 @@ SphereMeshContactForce::SphereMeshContactForce(const SimTK::SimbodyMatterSubsyst
     capCos_ = params_.cap_half_angle >= SimTK::Pi ? -1.0 : std::cos(params_.cap_half_angle);
 }
 
-void SphereMeshContactForce::computeInto(const SimTK::State& state, bool withVelocity,
-                                         PfContactResult& out) const {
+void SphereMeshContactForce::computeInto(const SimTK::State& state, bool withVelocity, PfContactResult& out,
+                                         bool withEnergy) const {
     out.regions.clear();
     out.total_N = out.medial_N = out.lateral_N = 0;
     out.force_on_sphere_G = Vec3(0);
@@ -46,6 +48,10 @@ void SphereMeshContactForce::computeInto(const SimTK::State& state, bool withVel
     findSphereContacts(*scene_, centre_M, params_.radius, capAxis_M, capCos_, workspace_, regions_M_,
                        params_.region_summary);
     if (regions_M_.empty()) return;
+    if (params_.distributed) {
+        computeDistributed(state, withVelocity, withEnergy, X_GM, centre_M, capAxis_M, out);
+        return;
+    }
 
     const Vec3 vCentre_G = withVelocity ? sphereMB.findStationVelocityInGround(state, params_.p_PS) : Vec3(0);
     Vec3 weighted(0);
@@ -81,6 +87,110 @@ void SphereMeshContactForce::computeInto(const SimTK::State& state, bool withVel
     if (out.total_N > 0) out.centre_of_force_G = weighted / out.total_N;
 }
 
+double SphereMeshContactForce::pressureCoefficient(int t) const {
+    if (coefficient_.empty()) coefficient_.assign(scene_->triangleCount(), SimTK::NaN);
+    double& c = coefficient_[t];
+    if (std::isnan(c)) {
+        const double R = params_.radius;
+        c = params_.Estar / (SimTK::Pi * std::sqrt(R));  // k / ((4 pi / 3) R) with k = (4/3) E* sqrt(R): a flat
+        const MeshScene::Triangle& T = scene_->triangle(t);
+        if (params_.use_mesh_curvature && T.area > 0) {
+            const SurfaceCurvature k =
+                MeshScene::principalCurvatures(scene_->shapeOperatorAt(t, Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3)), T.n);
+            const RelativeRadii rr = sphereOnSurfaceRadii(R, k.kappa1, k.kappa2);
+            c = hertzEllipticStiffness(params_.Estar, rr.Rx, rr.Ry) / (4 * SimTK::Pi / 3 * std::sqrt(rr.Rx * rr.Ry));
+        }
+    }
+    return c;
+}
+
+void SphereMeshContactForce::computeDistributed(const SimTK::State& state, bool withVelocity, bool withEnergy,
+                                                const SimTK::Transform& X_GM, const Vec3& centre_M,
+                                                const Vec3& capAxis_M, PfContactResult& out) const {
+    const MeshScene& scene = *scene_;
+    const double R = params_.radius;
+    const SimTK::MobilizedBody& meshMB = matter_.getMobilizedBody(meshBody_);
+    const SimTK::MobilizedBody& sphereMB = matter_.getMobilizedBody(sphereBody_);
+    const SimTK::Transform& X_GB = meshMB.getBodyTransform(state);
+    const SimTK::Transform& X_GP = sphereMB.getBodyTransform(state);
+    Vec3 vCentre_G(0), w_GB(0), vBo_G(0);  // the centre's velocity; the mesh body's angular and origin velocity
+    if (withVelocity) {
+        vCentre_G = sphereMB.findStationVelocityInGround(state, params_.p_PS);
+        const SimTK::SpatialVec& V_GB = meshMB.getBodyVelocity(state);
+        w_GB = V_GB[0];
+        vBo_G = V_GB[1];
+    }
+    const std::size_t nr = regions_M_.size();
+    regionForce_G_.assign(nr, Vec3(0));
+    regionMoment_G_.assign(nr, Vec3(0));
+    regionMagnitude_.assign(nr, 0.0);
+    const CapRimFade fade(capCos_);
+    const SphereQueryWorkspace& ws = workspace_;
+    Vec3 weighted(0), medial_G(0), lateral_G(0);
+    double magnitudes = 0;
+    for (std::size_t i = 0; i < ws.hits.size(); ++i) {
+        const SphereQueryWorkspace::Hit& h = ws.hits[i];
+        const MeshScene::Triangle& T = scene.triangle(h.triangle);
+        const double dist = std::sqrt(h.distSqr);
+        const double f = fade.at(h.point_M, centre_M, capAxis_M, dist);
+        if (!(f > 0)) continue;
+        // The element's energy is c (2/3) times the integral of d^(3/2), d interpolated from the vertices'
+        // overlaps d_i = f (R - |v_i - centre|); its force on the sphere, minus the energy's gradient with respect
+        // to the centre, is c f sum_i w_i u_i with u_i the unit vector from vertex i to the centre and w_i the
+        // vertices' moments of sqrt(d). So the field is conservative (while f is 1): no energy is made by motion
+        // around a closed path, which the closest point's direction alone did not ensure (on the built-in knee's
+        // 1.3 mm triangles it fed the patella's rocking and doubled the integrator's steps).
+        const Vec3 r0 = centre_M - T.a, r1 = centre_M - T.b, r2 = centre_M - T.c;
+        const double l0 = r0.norm(), l1 = r1.norm(), l2 = r2.norm();
+        const double d0 = (R - l0) * f, d1 = (R - l1) * f, d2 = (R - l2) * f;
+        if (d0 <= 0 && d1 <= 0 && d2 <= 0) continue;
+        const VertexWeights m = positiveSqrtMoments(T.area, d0, d1, d2);  // m^2.5
+        const Vec3 g_M = (l0 > 0 ? m.w[0] / l0 * r0 : Vec3(0)) + (l1 > 0 ? m.w[1] / l1 * r1 : Vec3(0)) +
+                         (l2 > 0 ? m.w[2] / l2 * r2 : Vec3(0));
+        const double gNorm = g_M.norm();
+        if (!(gNorm > 0)) continue;
+        const Vec3 n_M = g_M / gNorm;
+        const double c = pressureCoefficient(h.triangle);  // Pa / sqrt(m)
+        const double elastic = c * f * gNorm;
+        if (withEnergy) out.elastic_energy += c * (2.0 / 3.0) * positiveThreeHalvesIntegral(T.area, d0, d1, d2);
+        const Vec3 n_G = X_GM.R() * n_M;
+        const Vec3 x_G = X_GM * h.point_M;
+        double depthRate = 0;
+        if (withVelocity) {
+            const Vec3 vSurface_G = vBo_G + SimTK::cross(w_GB, x_G - X_GB.p());
+            depthRate = -SimTK::dot(vCentre_G - vSurface_G, n_G);
+        }
+        const double force = huntCrossleyForce(elastic, params_.c_H, depthRate);
+        const int slot = ws.regionOfHit[i];
+        regionForce_G_[slot] += force * n_G;
+        regionMoment_G_[slot] += force * x_G;
+        regionMagnitude_[slot] += force;
+        out.force_on_sphere_G += force * n_G;
+        // The medial/lateral split per element (by the side of the sphere body's XY plane its point lies on), so
+        // that it does not jump where regions join or part.
+        const double z_P = (~X_GP * x_G)[2];
+        const bool lateral = params_.lateral_is_plus_z ? z_P > 0 : z_P < 0;
+        (lateral ? lateral_G : medial_G) += force * n_G;
+        weighted += force * x_G;
+        magnitudes += force;
+    }
+    for (std::size_t k = 0; k < nr; ++k) {
+        const ContactRegion& reg = regions_M_[k];
+        PfRegionResult r;
+        r.depth = reg.depth;
+        r.force_N = regionForce_G_[k].norm();
+        r.normal_G = r.force_N > 0 ? regionForce_G_[k] / r.force_N : X_GM.R() * reg.normal_M;
+        r.point_G = regionMagnitude_[k] > 0 ? regionMoment_G_[k] / regionMagnitude_[k] : X_GM * reg.point_M;
+        const double z_P = (~X_GP * r.point_G)[2];
+        r.lateral = params_.lateral_is_plus_z ? z_P > 0 : z_P < 0;
+        out.regions.push_back(r);
+    }
+    out.medial_N = medial_G.norm();
+    out.lateral_N = lateral_G.norm();
+    out.total_N = out.medial_N + out.lateral_N;
+    if (magnitudes > 0) out.centre_of_force_G = weighted / magnitudes;
+}
+
 PfContactResult SphereMeshContactForce::evaluate(const SimTK::State& state) const {
     PfContactResult result;
     computeInto(state, true, result);
@@ -90,11 +200,18 @@ PfContactResult SphereMeshContactForce::evaluate(const SimTK::State& state) cons
 void SphereMeshContactForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                        SimTK::Vector_<SimTK::Vec3>& /*particleForces*/,
                                        SimTK::Vector& /*mobilityForces*/) const {
-    computeInto(state, true, scratch_);
+    computeInto(state, true, scratch_, false);
     const SimTK::MobilizedBody& meshMB = matter_.getMobilizedBody(meshBody_);
     const SimTK::MobilizedBody& sphereMB = matter_.getMobilizedBody(sphereBody_);
     const SimTK::Transform& X_GB = meshMB.getBodyTransform(state);
     const SimTK::Transform& X_GP = sphereMB.getBodyTransform(state);
+    if (params_.distributed) {  // every element force passes through the centre: the total acts there
+        if (scratch_.regions.empty()) return;
+        const Vec3 centre_G = X_GP * params_.p_PS;
+        sphereMB.applyForceToBodyPoint(state, params_.p_PS, scratch_.force_on_sphere_G, bodyForces);
+        meshMB.applyForceToBodyPoint(state, ~X_GB * centre_G, -scratch_.force_on_sphere_G, bodyForces);
+        return;
+    }
     for (const PfRegionResult& r : scratch_.regions) {
         const Vec3 f_G = r.force_N * r.normal_G;  // on the sphere, pushing it away from the surface
         sphereMB.applyForceToBodyPoint(state, ~X_GP * r.point_G, f_G, bodyForces);

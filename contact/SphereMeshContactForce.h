@@ -1,5 +1,25 @@
 // Simbody force between a sphere fixed in one body (the dome of a patellar button) and a MeshScene fixed in
-// another (the femoral component): Hertz per contact region with Hunt-Crossley damping. SI: m, N, Pa, s/m, J.
+// another (the femoral component): Hertz per contact region, or a distributed Hertz-consistent pressure, with
+// Hunt-Crossley damping. SI: m, N, Pa, s/m, J.
+//
+// Distributed pressure (SphereContactParams::distributed): p = c sqrt(d) at each surface point, d = radius minus
+// its distance from the centre, integrated over the overlapping triangles with d interpolated linearly from their
+// vertices (contact/OverlapIntegral.h). The forces are the gradient of that discrete energy, c (2/3) times the
+// integral of d^(3/2): each triangle pushes the centre by c sum_i w_i u_i, u_i the unit vector from its vertex i
+// to the centre and w_i the vertex's moment of sqrt(d), so the field is conservative. c = k / ((4 pi / 3) sqrt(Rx Ry)), with Rx, Ry the sphere-surface relative radii and k the elliptic Hertz
+// stiffness at the triangle's centroid (the sphere's radius and k = (4/3) E* sqrt(R) without mesh curvature),
+// makes the total force of any single smooth lobe Hertz's: for d = delta - x^2/(2 Rx) - y^2/(2 Ry),
+// the integral of sqrt(d) is (4 pi / 3) sqrt(Rx Ry) delta^(3/2). Being a sum over triangles, the force stays
+// continuous where two lobes join or part (one Hertz force per connected region drops the shallower lobe's force
+// the moment a neck of triangles joins them). Its pressure is not Hertz's: it spreads over the whole geometric
+// overlap, sqrt(2) times Hertz's contact radius, with half the peak. All the element forces pass through the
+// sphere centre, where the total is applied; a region's reported point is its centre of pressure on the surface.
+// Reported forces: medial and lateral are the magnitudes of the resultants of the elements on each side (by the
+// side of the sphere body's XY plane each element's point lies on), the total their sum (as the per-region model's
+// is the sum of its regions', so two separate lobes on the two sides report the same in both), a region's the
+// magnitude of its elements' resultant, the centre of force the element-force-weighted mean of their points.
+// None of them jumps where regions join or part; an element crossing the XY plane moves its small share between
+// the sides.
 #pragma once
 
 #include "contact/MeshScene.h"
@@ -24,19 +44,21 @@ struct SphereContactParams {
     // Normal and curvature of each region (SphereMeshQuery.h): overlap-weighted means over its triangles (smooth
     // in the pose, the default) or at the deepest point only (the faceted field, kept for comparison).
     RegionSummary region_summary = RegionSummary::OverlapWeighted;
+    bool distributed = false;      // the distributed pressure above instead of one Hertz force per region
 };
 
 struct PfRegionResult {
-    SimTK::Vec3 point_G{0};   // deepest surface point, where the force acts on both bodies
+    SimTK::Vec3 point_G{0};   // deepest surface point, where the force acts on both bodies (distributed: the
+                              // centre of pressure; the force acts through the sphere centre)
     SimTK::Vec3 normal_G{0};  // unit, from the surface toward the sphere centre
     double depth = 0;         // m
-    double force_N = 0;       // normal force magnitude, damping included
+    double force_N = 0;       // normal force magnitude, damping included (distributed: of its elements' resultant)
     bool lateral = false;
 };
 
 struct PfContactResult {
     std::vector<PfRegionResult> regions;
-    double total_N = 0, medial_N = 0, lateral_N = 0;  // sums of region force magnitudes
+    double total_N = 0, medial_N = 0, lateral_N = 0;  // sums of region force magnitudes (distributed: see above)
     SimTK::Vec3 centre_of_force_G{SimTK::NaN};         // force-weighted mean of region points; NaN without contact
     SimTK::Vec3 force_on_sphere_G{0};                  // vector sum of the forces on the sphere body
     double elastic_energy = 0;                         // J, the Hertz part only
@@ -66,7 +88,15 @@ public:
 private:
     // Fills `out` (regions cleared, vectors reused); the one place the contact is computed. Without velocities
     // (state realized to Position only) the damping is left out.
-    void computeInto(const SimTK::State& state, bool withVelocity, PfContactResult& out) const;
+    // withEnergy false: the distributed pressure leaves elastic_energy at 0 (calcForce does not need it).
+    void computeInto(const SimTK::State& state, bool withVelocity, PfContactResult& out, bool withEnergy = true) const;
+    // The distributed pressure's part of computeInto, over the query's hits (regions_M_ and workspace_ filled).
+    void computeDistributed(const SimTK::State& state, bool withVelocity, bool withEnergy,
+                            const SimTK::Transform& X_GM, const SimTK::Vec3& centre_M, const SimTK::Vec3& capAxis_M,
+                            PfContactResult& out) const;
+    // Distributed: the pressure coefficient c = k / ((4 pi / 3) sqrt(Rx Ry)) of triangle t (Pa / sqrt(m)), from
+    // the surface's curvature at its centroid (so constant over the triangle), computed on first use.
+    double pressureCoefficient(int t) const;
 
     const SimTK::SimbodyMatterSubsystem& matter_;
     SimTK::MobilizedBodyIndex meshBody_, sphereBody_;
@@ -78,6 +108,9 @@ private:
     mutable SphereQueryWorkspace workspace_;
     mutable std::vector<ContactRegion> regions_M_;
     mutable PfContactResult scratch_;
+    mutable std::vector<SimTK::Vec3> regionForce_G_, regionMoment_G_;  // distributed: per-region sums
+    mutable std::vector<double> regionMagnitude_;
+    mutable std::vector<double> coefficient_;  // per triangle, NaN until computed
 };
 
 }  // namespace trochlea

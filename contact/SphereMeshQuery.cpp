@@ -62,7 +62,7 @@ bool collectCandidate(RTCPointQueryFunctionArguments* args) {
     return false;  // the query radius stays: we want every triangle within it
 }
 
-const double kCapFadeAngle = 3 * SimTK::Pi / 180;  // rad, RegionSummary::OverlapWeighted only
+const double kCapFadeAngle = 3 * SimTK::Pi / 180;  // rad, the cap rim's fade band (CapRimFade)
 
 int findRoot(std::vector<int>& parent, int i) {
     while (parent[i] != i) {
@@ -81,6 +81,18 @@ bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 }  // namespace
+
+CapRimFade::CapRimFade(double cap_cos_half_angle) : capCos_(cap_cos_half_angle) {
+    const double capHalf = cap_cos_half_angle > -1 ? std::acos(std::min(1.0, cap_cos_half_angle)) : SimTK::Pi;
+    band_ = cap_cos_half_angle > -1 ? std::cos(std::max(0.0, capHalf - kCapFadeAngle)) - cap_cos_half_angle : 0.0;
+}
+
+double CapRimFade::at(const Vec3& p_M, const Vec3& centre_M, const Vec3& cap_axis_M, double d) const {
+    if (!(band_ > 0 && d > 0)) return 1.0;
+    const double x = (SimTK::dot(p_M - centre_M, cap_axis_M) / d - capCos_) / band_;
+    const double t = std::clamp(x, 0.0, 1.0);
+    return t * t * (3 - 2 * t);
+}
 
 void findSphereContacts(const MeshScene& scene, const Vec3& centre_M, double radius, const Vec3& cap_axis_M,
                         double cap_cos_half_angle, SphereQueryWorkspace& ws, std::vector<ContactRegion>& regions,
@@ -215,22 +227,15 @@ void computeRegions(const MeshScene& scene, const Vec3& centre_M, double radius,
         ws.weightSum.assign(nr, 0.0);
         ws.normalSum.assign(nr, Vec3(0));
         ws.shapeSum.assign(nr, SimTK::SymMat33(0));
-        // Cap rim: overlaps fade to zero over the outer kCapFadeAngle of the cap (smoothstep in the cosine), so
-        // that a triangle crossing the rim enters and leaves without a jump.
-        const double capHalf = cap_cos_half_angle > -1 ? std::acos(std::min(1.0, cap_cos_half_angle)) : SimTK::Pi;
-        const double fadeBand =
-            cap_cos_half_angle > -1 ? std::cos(std::max(0.0, capHalf - kCapFadeAngle)) - cap_cos_half_angle : 0.0;
+        // Cap rim: overlaps fade to zero over the outer kCapFadeAngle of the cap, so that a triangle crossing the
+        // rim enters and leaves without a jump.
+        const CapRimFade capFade(cap_cos_half_angle);
         ws.deepestOverlap.assign(nr, 0.0);
         for (int i = 0; i < nh; ++i) {
             const SphereQueryWorkspace::Hit& h = ws.hits[i];
             const MeshScene::Triangle& T = scene.triangle(h.triangle);
             const double d = std::sqrt(h.distSqr);
-            double fade = 1;
-            if (fadeBand > 0 && d > 0) {
-                const double x = (SimTK::dot(h.point_M - centre_M, cap_axis_M) / d - cap_cos_half_angle) / fadeBand;
-                const double t = std::clamp(x, 0.0, 1.0);
-                fade = t * t * (3 - 2 * t);
-            }
+            const double fade = capFade.at(h.point_M, centre_M, cap_axis_M, d);
             // Facing: 1 when the closest point is inside the face, falling to 0 as a face beyond a crest turns
             // its back on the centre (its closest point then lies on the crest edge); continuous in the pose.
             const double facing =

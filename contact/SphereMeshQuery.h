@@ -79,6 +79,20 @@ struct SphereQueryWorkspace {
 // sorted by deepest triangle index. `regions` is cleared first. The result does not depend on the workspace's
 // history (its candidate cache only saves BVH traversals; a repeat of the last query's inputs, bit for bit,
 // returns a copy of its regions).
+// The cap rim's fade (RegionSummary::OverlapWeighted and the distributed sphere contact): overlaps are scaled by
+// smoothstep(x), x = (cos of the point's angle from the cap axis - cap_cos_half_angle) / band, rising from 0 at
+// the rim to 1 at 3 degrees inside it, so that contact sliding over the dome's rim fades out instead of jumping.
+// 1 everywhere for a whole sphere (cap_cos_half_angle <= -1).
+class CapRimFade {
+public:
+    explicit CapRimFade(double cap_cos_half_angle);
+    // At surface point p_M, distance d > 0 from the centre (the caller has it).
+    double at(const SimTK::Vec3& p_M, const SimTK::Vec3& centre_M, const SimTK::Vec3& cap_axis_M, double d) const;
+
+private:
+    double capCos_, band_;
+};
+
 void findSphereContacts(const MeshScene& scene, const SimTK::Vec3& centre_M, double radius,
                         const SimTK::Vec3& cap_axis_M, double cap_cos_half_angle, SphereQueryWorkspace& workspace,
                         std::vector<ContactRegion>& regions, RegionSummary summary = RegionSummary::DeepestPoint);

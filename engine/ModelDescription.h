@@ -295,6 +295,10 @@ struct CartilageSeparatorModel {
 struct PfContactModel {
     double hunt_crossley_damping = 0.5;   // c_H in s/m: F = F_hertz (1 + 1.5 c_H ddelta/dt)
     bool use_mesh_curvature = true;       // Hertz with the femoral surface's local curvature (else sphere radius only)
+    // Sphere: one Hertz force per connected contact region at its deepest point (false), or the distributed
+    // Hertz-consistent pressure integrated over the overlapping triangles (true; contact/SphereMeshContactForce.h),
+    // continuous where regions join or part.
+    bool distributed_pressure = false;
     // Which PF contact: Sphere (the button's sphere against the femoral mesh, Hertz per region) or Mesh (the
     // button mesh against the femoral mesh, elastic foundation as the TF contact, contact/PfMeshContact.h: the
     // button's polyethylene layer, modulus and Poisson ratio from patellar_button.material, on a rigid component;

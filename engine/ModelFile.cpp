@@ -174,10 +174,7 @@ void parseReferencePose(YamlMap pose, ModelDescription& model) {
     pose.finish();
 }
 
-namespace {
-
-PfContactModel parsePfContact(YamlMap pf, const Context& ctx) {
-    PfContactModel c;
+PfContactModel parsePfContactSection(YamlMap pf, const Context& ctx, PfContactModel c) {
     c.hunt_crossley_damping =
         pf.number("hunt_crossley_damping_s_per_m", "s/m", NumberRange::nonNegative(), c.hunt_crossley_damping);
     if (auto v = pf.find("use_mesh_curvature")) c.use_mesh_curvature = v->boolean();
@@ -189,6 +186,8 @@ PfContactModel parsePfContact(YamlMap pf, const Context& ctx) {
     pf.finish();
     return c;
 }
+
+namespace {
 
 // The activity section: its type, the flexion range (the sweep needs a step; the dynamic activities go from `from`
 // to `to`, seated extension and back), and the options of each.
@@ -290,7 +289,7 @@ ModelDescription parseDocument(const YAML::Node& root, const std::string& source
     model.femoral_component = parseFemoralComponent(top.map("femoral_component"), ctx);
     model.tibial_insert = parseTibialInsert(top.map("tibial_insert"), ctx);
     model.patellar_button = parsePatellarButton(top.map("patellar_button"), ctx);
-    if (auto pf = top.optionalMap("pf_contact")) model.pf_contact = parsePfContact(*pf, ctx);
+    if (auto pf = top.optionalMap("pf_contact")) model.pf_contact = parsePfContactSection(*pf, ctx, {});
     model.quadriceps = parseQuadriceps(top.map("quadriceps"));
     model.bundles = parseLigaments(top.sequence("ligaments"));
     if (auto tf = top.optionalMap("tf_contact")) model.tf_contact = parseTfContact(*tf);

@@ -198,6 +198,11 @@ void parsePfContactModelKeys(YamlMap& pf, PfContactModel& c) {
                   : m == "separator" ? PfContactModel::Model::Separator
                                      : PfContactModel::Model::Sphere;
     }
+    if (c.model == PfContactModel::Model::Sphere) {
+        if (auto v = pf.find("pressure")) c.distributed_pressure = v->choice({"per-region", "distributed"}) == "distributed";
+    } else {
+        pf.forbid("pressure", "applies to model: sphere only (the Hertz sphere-to-mesh PF contact)");
+    }
     if (c.model != PfContactModel::Model::Mesh) {
         const std::string why = "applies to model: mesh only (the elastic-foundation PF contact)";
         pf.forbid("layer_thickness_mm", why);

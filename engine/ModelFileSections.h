@@ -32,8 +32,11 @@ void parseReferencePose(YamlMap pose, ModelDescription& model);
 FemoralComponent parseFemoralComponent(YamlMap component, const Context& ctx);
 TibialInsert parseTibialInsert(YamlMap insert, const Context& ctx);
 PatellarButton parsePatellarButton(YamlMap button, const Context& ctx);
-// The pf_contact keys of the PF contact's model (model: sphere | mesh and the mesh's layer, proximity and law).
+// The pf_contact keys of the PF contact's model (model: sphere | mesh | separator, the sphere's pressure, the
+// mesh's layer, proximity and law).
 void parsePfContactModelKeys(YamlMap& pf, PfContactModel& c);
+// The whole `pf_contact:` section over `base` (the values its keys leave as they are), e.g. an imported model's.
+PfContactModel parsePfContactSection(YamlMap pf, const Context& ctx, PfContactModel base);
 
 // A path of at least two points {body, point_mm} joining at least two bodies (mm in the file, m out).
 std::vector<PathPoint> parsePath(const YamlValue& path);

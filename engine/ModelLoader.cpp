@@ -29,6 +29,7 @@ ModelDescription loadOsimMapping(const std::string& path, const YAML::Node& root
     YamlMap o = doc.map("opensim");
     std::optional<YamlMap> landmarks = doc.optionalMap("landmarks");
     std::optional<YamlMap> graft = doc.optionalMap("mpfl_graft");
+    std::optional<YamlMap> pfContact = doc.optionalMap("pf_contact");
     doc.finish();
     OsimMapping m;
     const YamlValue model = o.at("model", "the .osim model file, relative to this file");
@@ -45,6 +46,9 @@ ModelDescription loadOsimMapping(const std::string& path, const YAML::Node& root
     ModelDescription desc = importOsimModel(osim.string(), m);
     if (landmarks) modelfile::parseLandmarkSection(*landmarks, desc);
     if (graft) desc.mpfl_graft = modelfile::parseMpflGraft(*graft);
+    if (pfContact)
+        desc.pf_contact = modelfile::parsePfContactSection(
+            *pfContact, modelfile::Context{fs::path(path).parent_path().string()}, desc.pf_contact);
     return desc;
 }
 

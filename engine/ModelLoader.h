@@ -13,6 +13,7 @@
 //     femur: {schoettle_point: [x, y, z], medial_epicondyle: [...], adductor_tubercle: [...]}
 //     patella: {superior_pole: [...], inferior_pole: [...], medial_edge: [...]}
 //   mpfl_graft: {...}             # optional: as in a model file (docs/mpfl.md)
+//   pf_contact: {...}             # optional: a model file's pf_contact keys over the imported ones
 #pragma once
 
 #include <string>

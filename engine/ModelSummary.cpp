@@ -273,7 +273,9 @@ std::string summarizeModel(const ModelDescription& m) {
             << (s.sphere_radius ? "radius " + num(units::toMm(*s.sphere_radius)) + " mm at " + mmOf(*s.sphere_centre_P)
                                 : std::string("the button's")) << "\n";
     } else
-    out << "PF contact: Hertz sphere-to-mesh, E* " << mpaOf(e_star) << " (femoral component vs button), "
+    out << "PF contact: Hertz sphere-to-mesh ("
+        << (m.pf_contact.distributed_pressure ? "distributed pressure" : "one force per contact region")
+        << "), E* " << mpaOf(e_star) << " (femoral component vs button), "
         << "Hunt-Crossley c_H " << num(m.pf_contact.hunt_crossley_damping) << " s/m, "
         << (m.pf_contact.use_mesh_curvature ? "with" : "without") << " the femoral surface's curvature\n";
     quadriceps(out, m.quadriceps);

@@ -139,6 +139,7 @@ KneeModel::KneeModel(ModelDescription description)
     cp.Estar = effectiveModulus(mf.youngs_modulus_pa, mf.poisson_ratio, mb.youngs_modulus_pa, mb.poisson_ratio);
     cp.c_H = desc_.pf_contact.hunt_crossley_damping;
     cp.use_mesh_curvature = desc_.pf_contact.use_mesh_curvature;
+    cp.distributed = desc_.pf_contact.distributed_pressure;
     cp.lateral_is_plus_z = desc_.side == Side::Right;
     auto* contact = new SphereMeshContactForce(matter_, matter_.Ground().getMobilizedBodyIndex(),
                                                implants_.X_FM_femoral, femoralScene_,

@@ -30,6 +30,19 @@ TEST(ModelFilePfContact, MeshModelWithItsKeysInSi) {
     EXPECT_FALSE(d.pf_contact.nonlinear);
 }
 
+TEST(ModelFilePfContact, SpherePressurePerRegionOrDistributed) {
+    EXPECT_FALSE(parseAsDefault(defaultModelText()).pf_contact.distributed_pressure);
+    EXPECT_TRUE(parseAsDefault(editedDefault(kPf, std::string(kPf) + "  pressure: distributed\n"))
+                    .pf_contact.distributed_pressure);
+    EXPECT_FALSE(parseAsDefault(editedDefault(kPf, std::string(kPf) + "  pressure: per-region\n"))
+                     .pf_contact.distributed_pressure);
+    EXPECT_EQ(parseError(editedDefault(kPf, std::string(kPf) + "  pressure: smeared\n")),
+              "default.yaml:85: key 'pf_contact.pressure': expected one of per-region, distributed, got 'smeared'");
+    EXPECT_EQ(parseError(editedDefault(kPf, std::string(kPf) + "  model: mesh\n  pressure: distributed\n")),
+              "default.yaml:86: key 'pf_contact.pressure': not allowed: applies to model: sphere only (the Hertz "
+              "sphere-to-mesh PF contact)");
+}
+
 TEST(ModelFilePfContact, MeshKeysAreRejectedForTheSphereModel) {
     EXPECT_EQ(parseError(editedDefault(kPf, std::string(kPf) + "  layer_thickness_mm: 8\n")),
               "default.yaml:85: key 'pf_contact.layer_thickness_mm': not allowed: applies to model: mesh only (the "

@@ -115,6 +115,16 @@ TEST(OsimSmallModel, MappingFileNamesTheModel) {
     EXPECT_DOUBLE_EQ(m.quadriceps.force_N, 55);
     std::ofstream(dir + "/bad.yaml") << "opensim:\n  model: small.osim\n  femur: femur_r\n";
     EXPECT_THROW(loadAnyModel(dir + "/bad.yaml"), InputError);
+    // A pf_contact section over the imported one: the keys it names change, the others keep the import's values.
+    const ModelDescription imported = loadAnyModel(dir + "/knee.yaml");
+    std::ofstream(dir + "/dist.yaml") << "opensim:\n  model: small.osim\npf_contact:\n  pressure: distributed\n";
+    const ModelDescription d = loadAnyModel(dir + "/dist.yaml");
+    EXPECT_TRUE(d.pf_contact.distributed_pressure);
+    EXPECT_FALSE(imported.pf_contact.distributed_pressure);
+    EXPECT_EQ(d.pf_contact.hunt_crossley_damping, imported.pf_contact.hunt_crossley_damping);
+    EXPECT_EQ(d.pf_contact.use_mesh_curvature, imported.pf_contact.use_mesh_curvature);
+    std::ofstream(dir + "/badpf.yaml") << "opensim:\n  model: small.osim\npf_contact:\n  pressure: yes\n";
+    EXPECT_THROW(loadAnyModel(dir + "/badpf.yaml"), InputError);
 }
 
 TEST(OsimSmallModel, MalformedXmlNamesFileAndLine) {
