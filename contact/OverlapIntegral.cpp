@@ -67,6 +67,62 @@ double integral(double area, double f0, double f1, double f2, const Power& P) {
     return 2 * area * (firstDifference(P, a, b) - firstDifference(P, b, c)) / span;
 }
 
+// A value with its derivatives with respect to the three vertex values (forward-mode differentiation of the closed
+// form: exact derivatives of the same arithmetic, where central differences would need six evaluations).
+struct Dual3 {
+    double v = 0, d0 = 0, d1 = 0, d2 = 0;
+};
+Dual3 operator+(const Dual3& a, const Dual3& b) { return {a.v + b.v, a.d0 + b.d0, a.d1 + b.d1, a.d2 + b.d2}; }
+Dual3 operator-(const Dual3& a, const Dual3& b) { return {a.v - b.v, a.d0 - b.d0, a.d1 - b.d1, a.d2 - b.d2}; }
+Dual3 operator*(const Dual3& a, const Dual3& b) {
+    return {a.v * b.v, a.d0 * b.v + a.v * b.d0, a.d1 * b.v + a.v * b.d1, a.d2 * b.v + a.v * b.d2};
+}
+Dual3 operator*(double k, const Dual3& a) { return {k * a.v, k * a.d0, k * a.d1, k * a.d2}; }
+Dual3 operator/(const Dual3& a, const Dual3& b) {
+    const double q = a.v / b.v;
+    return {q, (a.d0 - q * b.d0) / b.v, (a.d1 - q * b.d1) / b.v, (a.d2 - q * b.d2) / b.v};
+}
+Dual3 sqrtOf(const Dual3& a) {
+    const double r = std::sqrt(a.v), k = 0.5 / r;
+    return {r, k * a.d0, k * a.d1, k * a.d2};
+}
+
+// ThreeHalvesPower on Dual3 (the same formulas).
+struct ThreeHalvesPowerDual {
+    static Dual3 G(const Dual3& u) { return u.v > 0 ? (1 / 8.75) * (u * u * u * sqrtOf(u)) : Dual3{}; }
+    static Dual3 G1(const Dual3& u) { return u.v > 0 ? (1 / 2.5) * (u * u * sqrtOf(u)) : Dual3{}; }
+    static Dual3 g(const Dual3& u) { return u.v > 0 ? u * sqrtOf(u) : Dual3{}; }
+    static Dual3 g1(const Dual3& u) { return u.v > 0 ? 1.5 * sqrtOf(u) : Dual3{}; }
+    static Dual3 g2(const Dual3& u) { return u.v > 0 ? 0.75 * (Dual3{1, 0, 0, 0} / sqrtOf(u)) : Dual3{}; }
+};
+
+// firstDifference and integral above, on Dual3 (comparisons on the values).
+Dual3 firstDifferenceDual(const Dual3& x, const Dual3& y) {
+    using P = ThreeHalvesPowerDual;
+    if (x.v <= 0) return {};
+    const Dual3 h = x - y;
+    if (y.v > 0 && h.v < 1e-3 * y.v) {
+        const Dual3 m = 0.5 * (x + y);
+        return P::G1(m) + (1.0 / 24) * (P::g1(m) * h * h);
+    }
+    return (P::G(x) - P::G(y)) / h;
+}
+
+Dual3 threeHalvesIntegralDual(double area, Dual3 a, Dual3 b, Dual3 c) {
+    using P = ThreeHalvesPowerDual;
+    if (a.v < b.v) std::swap(a, b);
+    if (b.v < c.v) std::swap(b, c);
+    if (a.v < b.v) std::swap(a, b);
+    if (a.v <= 0) return {};
+    const Dual3 span = a - c;
+    if (span.v <= 1e-3 * a.v) {
+        const Dual3 m = (1.0 / 3) * (a + b + c);
+        const Dual3 var = (1.0 / 18) * (a * a + b * b + c * c - a * b - b * c - c * a);
+        return area * (P::g(m) + 0.5 * (P::g2(m) * var));
+    }
+    return (2 * area) * ((firstDifferenceDual(a, b) - firstDifferenceDual(b, c)) / span);
+}
+
 }  // namespace
 
 double positivePowerIntegral(double area, double f0, double f1, double f2, double p) {
@@ -84,17 +140,10 @@ double positiveThreeHalvesIntegral(double area, double f0, double f1, double f2)
 VertexWeights positiveSqrtMoments(double area, double f0, double f1, double f2) {
     VertexWeights out;
     if (f0 <= 0 && f1 <= 0 && f2 <= 0) return out;
-    const double h = 1e-6 * std::max({std::abs(f0), std::abs(f1), std::abs(f2)});
-    double f[3] = {f0, f1, f2};
-    for (int i = 0; i < 3; ++i) {
-        const double keep = f[i];
-        f[i] = keep + h;
-        const double up = positiveThreeHalvesIntegral(area, f[0], f[1], f[2]);
-        f[i] = keep - h;
-        const double down = positiveThreeHalvesIntegral(area, f[0], f[1], f[2]);
-        f[i] = keep;
-        out.w[i] = (2.0 / 3.0) * (up - down) / (2 * h);
-    }
+    const Dual3 I = threeHalvesIntegralDual(area, {f0, 1, 0, 0}, {f1, 0, 1, 0}, {f2, 0, 0, 1});
+    out.w[0] = (2.0 / 3.0) * I.d0;
+    out.w[1] = (2.0 / 3.0) * I.d1;
+    out.w[2] = (2.0 / 3.0) * I.d2;
     return out;
 }
 

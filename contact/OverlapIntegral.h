@@ -16,8 +16,8 @@ double positiveThreeHalvesIntegral(double area, double f0, double f1, double f2)
 
 // The barycentric moments w_i = integral of max(0, f)^(1/2) lambda_i dA (lambda_i the barycentric coordinate of
 // vertex i), i.e. the derivatives of (2/3) positiveThreeHalvesIntegral with respect to f_i: the weights with which
-// the overlap at each vertex enters the energy's gradient. Central differences of the closed form with a step of
-// 1e-6 of the largest |f| (relative error about 1e-10); w sums to positiveSqrtIntegral.
+// the overlap at each vertex enters the energy's gradient. Forward-mode derivatives of the closed form (exact for
+// its arithmetic, so they agree with its central differences); w sums to positiveSqrtIntegral.
 struct VertexWeights {
     double w[3] = {0, 0, 0};
 };
