@@ -46,11 +46,11 @@ struct Segment {
     }
 };
 
-// Whether the segment meets box [lo, hi] grown by `grow` (slab test). The interval is clipped by all three slabs
-// before the one comparison (clipping only shrinks it, so an early exit would give the same answer), with min and
-// max instead of branches that the descents mispredict (with finite reciprocals, where no slab bound is NaN;
-// otherwise as first written, with the swap and the early exit).
-bool segmentMeetsBoxWithSwaps(const Segment& g, const Vec3& lo, const Vec3& hi, double grow) {
+// Whether the segment meets box [lo, hi] grown by `grow` (slab test). With finite reciprocals (no slab bound is
+// NaN) the interval is clipped by all three slabs before the one comparison (clipping only shrinks it, so an early
+// exit would give the same answer), with min and max instead of branches that the descents mispredict; otherwise
+// as first written, with the swap and the early exit.
+bool segmentMeetsBox(const Segment& g, const Vec3& lo, const Vec3& hi, double grow) {
     double s0 = g.s0, s1 = g.s1;
     for (int k = 0; k < 3; ++k) {
         const double a = lo[k] - grow, b = hi[k] + grow;
@@ -59,25 +59,15 @@ bool segmentMeetsBoxWithSwaps(const Segment& g, const Vec3& lo, const Vec3& hi, 
             continue;
         }
         double t0 = (a - g.o[k]) * g.inv[k], t1 = (b - g.o[k]) * g.inv[k];
-        if (t0 > t1) std::swap(t0, t1);
-        s0 = std::max(s0, t0);
-        s1 = std::min(s1, t1);
-        if (s0 > s1) return false;
-    }
-    return true;
-}
-bool segmentMeetsBox(const Segment& g, const Vec3& lo, const Vec3& hi, double grow) {
-    if (!g.finiteInv) return segmentMeetsBoxWithSwaps(g, lo, hi, grow);
-    double s0 = g.s0, s1 = g.s1;
-    for (int k = 0; k < 3; ++k) {
-        const double a = lo[k] - grow, b = hi[k] + grow;
-        if (g.dir[k] == 0) {
-            if (g.o[k] < a || g.o[k] > b) return false;
-            continue;
+        if (g.finiteInv) {
+            s0 = std::max(s0, std::min(t0, t1));
+            s1 = std::min(s1, std::max(t0, t1));
+        } else {
+            if (t0 > t1) std::swap(t0, t1);
+            s0 = std::max(s0, t0);
+            s1 = std::min(s1, t1);
+            if (s0 > s1) return false;
         }
-        const double t0 = (a - g.o[k]) * g.inv[k], t1 = (b - g.o[k]) * g.inv[k];
-        s0 = std::max(s0, std::min(t0, t1));
-        s1 = std::min(s1, std::max(t0, t1));
     }
     return s0 <= s1;
 }

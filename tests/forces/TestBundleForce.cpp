@@ -1,6 +1,7 @@
 // Tests of BundleForce in small Simbody systems: a spring chain's analytic equilibrium under gravity, energy
 // conservation of an undamped pendulum on a Blankevoort bundle, a spring-damper hung mass, and input checks.
 #include "engine/Error.h"
+#include "BundleTestUtil.h"
 #include "forces/BundleForce.h"
 
 #include <gtest/gtest.h>
@@ -14,17 +15,7 @@ using namespace SimTK;
 
 constexpr double kG = 9.81;
 
-BundleDescription bundle(const std::string& name, BundleDescription::Law law, double k, double c,
-                         std::vector<PathPoint> path) {
-    BundleDescription b;
-    b.name = name;
-    b.group = "test";
-    b.law = law;
-    b.stiffness = k;
-    b.damping = c;
-    b.path = std::move(path);
-    return b;
-}
+using test::bundle;
 
 Body::Rigid pointMass(double m) { return Body::Rigid(SimTK::MassProperties(m, Vec3(0), UnitInertia(1e-4))); }
 

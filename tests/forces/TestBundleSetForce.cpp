@@ -3,6 +3,7 @@
 // general poses and velocities of two free bodies; the same system forces and accelerations as one Simbody force
 // element per bundle when split into an undamped and a damped set; energy and dependsOnlyOnPositions.
 #include "forces/BundleSetForce.h"
+#include "BundleTestUtil.h"
 
 #include <gtest/gtest.h>
 
@@ -15,17 +16,7 @@ namespace {
 
 using namespace SimTK;
 
-BundleDescription bundle(const std::string& name, BundleDescription::Law law, double k, double c,
-                         std::vector<PathPoint> path) {
-    BundleDescription b;
-    b.name = name;
-    b.group = "test";
-    b.law = law;
-    b.stiffness = k;
-    b.damping = c;
-    b.path = std::move(path);
-    return b;
-}
+using test::bundle;
 
 // Ground (femur) and two free bodies (tibia, patella) at general poses, moving.
 struct Rig {
