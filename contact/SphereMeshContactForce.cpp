@@ -5,12 +5,24 @@
 #include "contact/HertzLaw.h"
 #include "contact/OverlapIntegral.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace trochlea {
 
 using SimTK::Vec3;
+
+DeepOverlap sneddonOverlap(double d, double R) {
+    const double gap = std::max(R - d, 1e-6 * R);  // the centre's distance from the vertex
+    const double q = (R - 0.1 * d) / gap;
+    const double q23 = std::cbrt(q * q);
+    const double dq = (gap > 1e-6 * R ? 0.9 * R : -0.1 * gap) / (gap * gap);  // floored: d enters q's numerator only
+    DeepOverlap r;
+    r.D = d * q23;
+    r.slope = q23 + d * (2.0 / 3.0) * q23 / q * dq;
+    return r;
+}
 
 SphereMeshContactForce::SphereMeshContactForce(const SimTK::SimbodyMatterSubsystem& matter,
                                                SimTK::MobilizedBodyIndex meshBody, const SimTK::Transform& X_BM,
@@ -134,19 +146,23 @@ void SphereMeshContactForce::computeDistributed(const SimTK::State& state, bool 
         const double dist = std::sqrt(h.distSqr);
         const double f = fade.at(h.point_M, centre_M, capAxis_M, dist);
         if (!(f > 0)) continue;
-        // The element's energy is c (2/3) times the integral of d^(3/2), d interpolated from the vertices'
-        // overlaps d_i = f (R - |v_i - centre|); its force on the sphere, minus the energy's gradient with respect
-        // to the centre, is c f sum_i w_i u_i with u_i the unit vector from vertex i to the centre and w_i the
-        // vertices' moments of sqrt(d). So the field is conservative (while f is 1): no energy is made by motion
+        // The element's energy is c (2/3) times the integral of D^(3/2), D interpolated from the vertices'
+        // deep-overlap measures D_i = D(d_i) of their overlaps d_i = f (R - |v_i - centre|) (sneddonOverlap); its
+        // force on the sphere, minus the energy's gradient with respect to the centre, is c f sum_i w_i D'(d_i) u_i
+        // with u_i the unit vector from vertex i to the centre and w_i the vertices' moments of sqrt(D). So the field is conservative (while f is 1): no energy is made by motion
         // around a closed path, which the closest point's direction alone did not ensure (on the built-in knee's
         // 1.3 mm triangles it fed the patella's rocking and doubled the integrator's steps).
         const Vec3 r0 = centre_M - T.a, r1 = centre_M - T.b, r2 = centre_M - T.c;
         const double l0 = r0.norm(), l1 = r1.norm(), l2 = r2.norm();
-        const double d0 = (R - l0) * f, d1 = (R - l1) * f, d2 = (R - l2) * f;
-        if (d0 <= 0 && d1 <= 0 && d2 <= 0) continue;
+        const double e0 = (R - l0) * f, e1 = (R - l1) * f, e2 = (R - l2) * f;
+        if (e0 <= 0 && e1 <= 0 && e2 <= 0) continue;
+        // The deep-overlap measure (sneddonOverlap) at the vertices, and its slope in the gradient.
+        const DeepOverlap q0 = sneddonOverlap(e0, R), q1 = sneddonOverlap(e1, R), q2 = sneddonOverlap(e2, R);
+        const double d0 = q0.D, d1 = q1.D, d2 = q2.D;
         const VertexWeights m = positiveSqrtMoments(T.area, d0, d1, d2);  // m^2.5
-        const Vec3 g_M = (l0 > 0 ? m.w[0] / l0 * r0 : Vec3(0)) + (l1 > 0 ? m.w[1] / l1 * r1 : Vec3(0)) +
-                         (l2 > 0 ? m.w[2] / l2 * r2 : Vec3(0));
+        const Vec3 g_M = (l0 > 0 ? m.w[0] * q0.slope / l0 * r0 : Vec3(0)) +
+                         (l1 > 0 ? m.w[1] * q1.slope / l1 * r1 : Vec3(0)) +
+                         (l2 > 0 ? m.w[2] * q2.slope / l2 * r2 : Vec3(0));
         const double gNorm = g_M.norm();
         if (!(gNorm > 0)) continue;
         const Vec3 n_M = g_M / gNorm;

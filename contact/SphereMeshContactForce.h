@@ -2,11 +2,19 @@
 // another (the femoral component): Hertz per contact region, or a distributed Hertz-consistent pressure, with
 // Hunt-Crossley damping. SI: m, N, Pa, s/m, J.
 //
-// Distributed pressure (SphereContactParams::distributed): p = c sqrt(d) at each surface point, d = radius minus
-// its distance from the centre, integrated over the overlapping triangles with d interpolated linearly from their
-// vertices (contact/OverlapIntegral.h). The forces are the gradient of that discrete energy, c (2/3) times the
-// integral of d^(3/2): each triangle pushes the centre by c sum_i w_i u_i, u_i the unit vector from its vertex i
-// to the centre and w_i the vertex's moment of sqrt(d), so the field is conservative. c = k / ((4 pi / 3) sqrt(Rx Ry)), with Rx, Ry the sphere-surface relative radii and k the elliptic Hertz
+// Distributed pressure (SphereContactParams::distributed): p = c sqrt(D) at each surface point, D = D(d) the
+// deep-overlap measure below of d = radius minus its distance from the centre, integrated over the overlapping
+// triangles with D interpolated linearly from their vertices (contact/OverlapIntegral.h). The forces are the
+// gradient of that discrete energy, c (2/3) times the integral of D^(3/2): each triangle pushes the centre by
+// c sum_i w_i D'(d_i) u_i, u_i the unit vector from its vertex i to the centre and w_i the vertex's moment of
+// sqrt(D), so the field is conservative. Deep overlap: the element forces point at the centre, so on a flat at
+// depth delta only the cosine (R - delta) / l of each counts, and with D = d the resultant was Hertz's times
+// (1 - delta / R), with a maximum at delta = 0.6 R beyond which it fell (a sphere pressed harder sank without
+// bound: the DM knee's soft E = 46.3 MPa needs 4.5-8 mm of overlap on its 19 mm sphere in the squat, and the
+// law's force there saturated near 2 kN). D(d) = d ((R - d / 10) / (R - d))^(2/3) makes the flat's resultant
+// 2 pi (R - delta) c (2/3) D(delta)^(3/2) = (4/3) E* sqrt(R) delta^(3/2) (1 - delta / (10 R)), the expansion of
+// Sneddon's exact force of a rigid sphere indenting an elastic half-space (sneddonOverlap below); D = d to first
+// order in d / R, so the shallow law is unchanged to that order. c = k / ((4 pi / 3) sqrt(Rx Ry)), with Rx, Ry the sphere-surface relative radii and k the elliptic Hertz
 // stiffness at the triangle's centroid (the sphere's radius and k = (4/3) E* sqrt(R) without mesh curvature),
 // makes the total force of any single smooth lobe Hertz's: for d = delta - x^2/(2 Rx) - y^2/(2 Ry),
 // the integral of sqrt(d) is (4 pi / 3) sqrt(Rx Ry) delta^(3/2). Being a sum over triangles, the force stays
@@ -63,6 +71,17 @@ struct PfContactResult {
     SimTK::Vec3 force_on_sphere_G{0};                  // vector sum of the forces on the sphere body
     double elastic_energy = 0;                         // J, the Hertz part only
 };
+
+// The distributed law's deep-overlap measure D(d) = d ((R - d / 10) / (R - d))^(2/3) of a radial overlap d (m) of
+// a sphere of radius R (m), and its slope dD/dd, smooth and increasing for d < R (D(0) = 0, D'(0) = 1; R - d is
+// floored at 1e-6 R, where a vertex reaches the centre). With it a flat's resultant is
+// (4/3) E* sqrt(R) delta^(3/2) (1 - delta / (10 R)): Sneddon (1965) for a rigid sphere, F = (E*/2) [(a^2 + R^2)
+// ln((R + a)/(R - a)) - 2 a R] at delta = (a/2) ln((R + a)/(R - a)), is Hertz's times 1 - delta / (10 R) +
+// O(delta^2 / R^2), within 3.5e-4 of it for delta <= 0.8 R (DistributedSphereContactTest).
+struct DeepOverlap {
+    double D = 0, slope = 1;
+};
+DeepOverlap sneddonOverlap(double d, double R);
 
 class SphereMeshContactForce : public SimTK::Force::Custom::Implementation {
 public:

@@ -145,11 +145,11 @@ struct FreeSphereRig {
     SimTK::State state;
 
     FreeSphereRig(const TriangleMesh& mesh, bool distributed, bool curvature, double c_H = 0,
-                  const Vec3& capAxis = Vec3(0, 0, -1)) {
+                  const Vec3& capAxis = Vec3(0, 0, -1), double radius = kR) {
         SimTK::Body::Rigid b(SimTK::MassProperties(1, Vec3(0), SimTK::UnitInertia(1e-4)));
         body = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), b, SimTK::Transform());
         SphereContactParams p;
-        p.radius = kR;
+        p.radius = radius;
         p.cap_axis_P = capAxis;  // the dome faces the mesh (-z by default, the mesh below)
         p.cap_half_angle = SimTK::Pi / 2;
         p.Estar = kEstar;
@@ -171,10 +171,11 @@ struct FreeSphereRig {
     }
 };
 
-// The local law's resultant on a flat at depth d, exact: each element force c sqrt(u) dA points at the centre, at
-// height h = R - d, with dA = 2 pi (R - u) du in terms of the overlap u and c = E*/(pi sqrt R), so the normal
-// parts integrate to 2 pi c h (2/3) d^1.5 = (4/3) E* sqrt(R) d^1.5 (1 - d/R): Hertz to first order in d/R.
-double flatLawForce(double d) { return 4.0 / 3 * kEstar / std::sqrt(kR) * (kR - d) * std::pow(d, 1.5); }
+// The local law's resultant on a flat at depth d, exact: each element force c sqrt(D(u)) D'(u) dA points at the
+// centre, at height h = R - d, with dA = 2 pi (R - u) du in terms of the overlap u and c = E*/(pi sqrt R), so the
+// normal parts integrate to 2 pi c h (2/3) D(d)^1.5 = (4/3) E* sqrt(R) d^1.5 (1 - d / (10 R)) (sneddonOverlap):
+// Sneddon's sphere to second order, Hertz to first order in d/R.
+double flatLawForce(double d) { return 4.0 / 3 * kEstar * std::sqrt(kR) * (1 - d / (10 * kR)) * std::pow(d, 1.5); }
 
 TEST(DistributedSphereContact, SphereOnFlatMatchesTheLocalLawAndHertz) {
     // 0.05 mm cells: interpolating the overlap linearly over a triangle of size e lowers it by about
@@ -194,6 +195,71 @@ TEST(DistributedSphereContact, SphereOnFlatMatchesTheLocalLawAndHertz) {
         EXPECT_NEAR(r.centre_of_force_G[1], -0.021e-3, 1e-7);
         EXPECT_NEAR(r.centre_of_force_G[2], 0.0, 1e-12);
     }
+}
+
+// Sneddon (1965, Int J Eng Sci 3:47, the spherical punch): a rigid sphere of radius R pressed delta into an
+// elastic half-space (frictionless, linear elasticity, the sphere's exact profile where Hertz takes a paraboloid)
+// touches over a radius a with delta = (a/2) ln((R + a)/(R - a)) and carries F = (E*/2) [(a^2 + R^2)
+// ln((R + a)/(R - a)) - 2 a R]. F at delta, a by bisection (delta grows with a from 0 at a = 0 to infinity at R).
+double sneddonForce(double Estar, double R, double delta) {
+    double lo = 0, hi = R;
+    for (int i = 0; i < 200; ++i) {
+        const double a = 0.5 * (lo + hi);
+        (0.5 * a * std::log((R + a) / (R - a)) < delta ? lo : hi) = a;
+    }
+    const double a = 0.5 * (lo + hi), L = std::log((R + a) / (R - a));
+    return 0.5 * Estar * ((a * a + R * R) * L - 2 * a * R);
+}
+
+TEST(DistributedSphereContact, DeepOverlapOnAFlatFollowsSneddonsSphere) {
+    // A 5 mm sphere pressed 5 % to 80 % of its radius into a flat of 0.05 mm cells, 12 mm across (the overlap's
+    // radius sqrt(2 R delta - delta^2) stays under 5 mm). The resultant follows Sneddon's rigid sphere (within 1 %
+    // of Hertz at 0.1 R, 8 % at 0.8 R, and growing with depth): with the radial overlap itself as the law's
+    // depth the element forces' cosines made it Hertz's times (1 - delta / R), 10 % low at 0.1 R and falling
+    // beyond 0.6 R.
+    const double R = 0.005;
+    FreeSphereRig rig(test::flatGrid(0.006, 240), true, false, 0, Vec3(0, 0, -1), R);
+    double prev = 0;
+    for (const double frac : {0.05, 0.1, 0.2, 0.3, 0.45, 0.6, 0.7, 0.8}) {
+        const double d = frac * R;
+        const PfContactResult r = rig.at(Vec3(0.013e-3, -0.021e-3, R - d));  // off the grid's symmetry lines
+        const double sneddon = sneddonForce(kEstar, R, d);
+        EXPECT_NEAR(r.force_on_sphere_G[2], sneddon, 5e-3 * sneddon) << "depth " << frac << " R";
+        EXPECT_NEAR(r.force_on_sphere_G[0], 0.0, 1e-6 * r.total_N);
+        EXPECT_NEAR(r.force_on_sphere_G[1], 0.0, 1e-6 * r.total_N);
+        EXPECT_GT(r.force_on_sphere_G[2], prev) << "depth " << frac << " R";
+        prev = r.force_on_sphere_G[2];
+    }
+    // Still the energy's gradient at depth (the measure's slope enters each vertex weight).
+    const Vec3 c0(0.37e-3, -0.21e-3, 0.5 * R);
+    const Vec3 F = rig.at(c0).force_on_sphere_G;
+    for (int k : {0, 2}) {
+        const double h = 1e-9;
+        Vec3 cp = c0, cm = c0;
+        cp[k] += h;
+        cm[k] -= h;
+        const double slope = -(rig.at(cp).elastic_energy - rig.at(cm).elastic_energy) / (2 * h);
+        EXPECT_NEAR(slope, F[k], 1e-6 * F.norm()) << "axis " << k;
+    }
+}
+
+TEST(DistributedSphereContact, DeepOverlapMeasureIsSneddonsExpansion) {
+    // sneddonOverlap: D = d to first order, the flat's closed form 2 pi (R - d) c (2/3) D^(3/2) with
+    // c = E* / (pi sqrt(R)) within 3.5e-4 of Sneddon to 0.8 R (3.25e-4 there, 2e-4 at 0.5 R), and its slope the
+    // derivative of D.
+    const double R = 0.005;
+    for (const double frac : {1e-4, 0.01, 0.1, 0.3, 0.5, 0.8}) {
+        const double d = frac * R;
+        const DeepOverlap q = sneddonOverlap(d, R);
+        const double closed = 2 * SimTK::Pi * (R - d) * kEstar / (SimTK::Pi * std::sqrt(R)) * (2.0 / 3.0) *
+                              std::pow(q.D, 1.5);
+        const double sneddon = sneddonForce(kEstar, R, d);
+        EXPECT_NEAR(closed, sneddon, 3.5e-4 * sneddon) << "depth " << frac << " R";
+        const double h = 1e-7 * R;
+        EXPECT_NEAR(q.slope, (sneddonOverlap(d + h, R).D - sneddonOverlap(d - h, R).D) / (2 * h), 1e-6 * q.slope);
+    }
+    EXPECT_NEAR(sneddonOverlap(1e-6 * R, R).D / (1e-6 * R), 1.0, 1e-6);
+    EXPECT_EQ(sneddonOverlap(0, R).D, 0.0);
 }
 
 TEST(DistributedSphereContact, ConvexSphereWithMeshCurvatureMatchesHertzOfTheRelativeRadius) {
