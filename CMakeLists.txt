@@ -36,7 +36,10 @@ if(NOT TROCHLEA_GIT_HASH)
   set(TROCHLEA_GIT_HASH "unknown")
 endif()
 set(TROCHLEA_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
-set(TROCHLEA_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
+# The shared folder (the DM knee's geometry for the tests that use it); a worktree elsewhere passes -DTROCHLEA_SHARED_DIR.
+if(NOT DEFINED TROCHLEA_SHARED_DIR)
+  set(TROCHLEA_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared")
+endif()
 
 # One library per folder; dependencies point one way:
 # engine <- bodies <- {forces, contact} <- knee <- studies <- app
