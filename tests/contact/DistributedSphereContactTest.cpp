@@ -274,6 +274,24 @@ TEST(DistributedSphereContact, ConvexSphereWithMeshCurvatureMatchesHertzOfTheRel
     }
 }
 
+TEST(DistributedSphereContact, ConformingGrooveMatchesEllipticHertzAtSmallOverlap) {
+    // A 10 mm sphere in a concave cylindrical groove of 12.5 mm (the trochlea's kind of conformity): relative radii
+    // Rx = R along the groove and Ry = R Rg / (Rg - R) = 50 mm across, Hertz's elliptic contact (non-conforming in
+    // Hertz's sense while the contact stays small against Rg). Both laws, with the mesh's curvature, within
+    // d / R + 1 % of it at 10 and 30 um (the geometric overlap 1.7 x 0.8 mm across at 30 um, on 0.02 mm cells).
+    const double R = 0.010, Rg = 0.0125, Ry = R * Rg / (Rg - R);
+    const TriangleMesh groove = test::cylindricalGroove(Rg, 0.16, 100, 0.0012, 120);
+    FreeSphereRig dist(groove, true, true, 0, Vec3(0, 0, -1), R), perRegion(groove, false, true, 0, Vec3(0, 0, -1), R);
+    for (const double d : {10e-6, 30e-6}) {
+        const Vec3 centre(0.003e-3, 0, R - d);
+        const double hertz = hertzEllipticForce(kEstar, R, Ry, d);
+        const PfContactResult a = dist.at(centre), b = perRegion.at(centre);
+        EXPECT_NEAR(a.force_on_sphere_G[2] / hertz, 1.0, d / R + 1e-2) << "distributed, depth " << d;
+        EXPECT_NEAR(b.force_on_sphere_G[2] / hertz, 1.0, d / R + 1e-2) << "per-region, depth " << d;
+        EXPECT_NEAR(a.force_on_sphere_G[1], 0.0, 1e-6 * a.total_N);
+    }
+}
+
 TEST(DistributedSphereContact, TwoLobesJoinWithoutAJumpAndPushStraightUp) {
     // Shallow concave V (flanks at 5 deg), its crease along ground x and its flanks toward ground -z and +z (the
     // sphere body's medial and lateral sides), the sphere lowered along -y over the crease: it meets both flanks,
