@@ -21,6 +21,33 @@ double merit(const Eigen::VectorXd& r, const Eigen::VectorXd& rs) {
     return 0.5 * r.cwiseQuotient(rs).squaredNorm();
 }
 
+// The minimizer of the model 0.5 dy^T A dy + g^T dy over |dy| <= radius (A symmetric positive semi-definite, its
+// unconstrained minimizer longer than radius): dy = -(A + mu I)^-1 g with mu > 0 such that |dy| is within
+// [0.999, 1] radius, by bisection on mu over A's eigen-decomposition (|dy(mu)| falls with mu, and
+// |dy(|g| / radius)| <= radius).
+Eigen::VectorXd trustRegionStep(const Eigen::MatrixXd& A, const Eigen::VectorXd& g, double radius) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
+    const Eigen::VectorXd e = es.eigenvalues().cwiseMax(0.0);
+    const Eigen::VectorXd b = es.eigenvectors().transpose() * g;
+    const auto length = [&](double mu) {
+        double s = 0;
+        for (Eigen::Index i = 0; i < b.size(); ++i) s += (b[i] / (e[i] + mu)) * (b[i] / (e[i] + mu));
+        return std::sqrt(s);
+    };
+    double lo = 0, hi = g.norm() / radius;
+    for (int k = 0; k < 200 && hi - lo > 1e-12 * hi; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        const double l = length(mid);
+        if (l > radius) {
+            lo = mid;
+        } else {
+            hi = mid;
+            if (l >= 0.999 * radius) break;
+        }
+    }
+    return -(es.eigenvectors() * b.cwiseQuotient((e.array() + hi).matrix()));
+}
+
 }  // namespace
 
 NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd& x0, const NewtonOptions& opt) {
@@ -42,6 +69,7 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
     }
 
     const bool broyden = opt.jacobian == NewtonJacobian::Broyden;
+    const bool trustRegion = opt.step_limit == NewtonStepLimit::TrustRegion;
     Eigen::MatrixXd J(n, n);  // scaled Jacobian: d(r/rs)/d(x/xs)
     double lambda = 1e-8;     // Levenberg-Marquardt damping, relative to diag(J^T J)
     bool needJacobian = true; // forward differences at x before the next step
@@ -88,6 +116,7 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
         const Eigen::VectorXd g = J.transpose() * r.cwiseQuotient(rs);
         const Eigen::MatrixXd JtJ = J.transpose() * J;
         bool accepted = false, stale = false;
+        double radius = opt.max_step;  // this iteration's step limit (halved after rejections)
         for (int tries = 0; tries < 30 && !accepted; ++tries) {
             Eigen::MatrixXd A = JtJ;
             for (Eigen::Index i = 0; i < n; ++i) A(i, i) += lambda * std::max(JtJ(i, i), 1e-12);
@@ -96,8 +125,9 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
                 lambda = std::max(lambda * 10, 1e-6);
                 continue;
             }
+            if (trustRegion && dy.norm() > radius) dy = trustRegionStep(A, g, radius);
             const double len = dy.norm();
-            if (len > opt.max_step) dy *= opt.max_step / len;
+            if (len > radius) dy *= radius / len;
             const Eigen::VectorXd xTrial = x + dy.cwiseProduct(xs);
             residual(xTrial, rTrial);
             ++res.evaluations;
@@ -123,6 +153,7 @@ NewtonResult solveNewton(const ResidualFunction& residual, const Eigen::VectorXd
                 break;
             } else {
                 lambda = std::max(lambda * 10, 1e-6);
+                if (opt.halve_after_rejection) radius = std::min(radius, 0.5 * dy.norm());
             }
         }
         if (norm < res.residual_norm) {

@@ -18,11 +18,24 @@ namespace trochlea {
 // on the residual itself either way, so both stop at the same tolerance.
 enum class NewtonJacobian { FiniteDifference, Broyden };
 
+// How a step longer than NewtonOptions::max_step is limited. Scale: the Levenberg-Marquardt step is cut down to
+// max_step along its own direction. TrustRegion: the minimizer of the Gauss-Newton model within |dy| <= max_step
+// (dy = -(A + mu I)^-1 g, A the damped J^T J), so that a nearly singular direction, whose Newton component can be
+// hundreds of radii long, does not take the whole of every step. On the DM knee's start TrustRegion halves the
+// iterations (69 -> 35) but costs more time: its steps move the tibia early, and residuals at new tibial poses
+// (a cold tibiofemoral ray cache) cost 5-20 times a patella-only step's.
+enum class NewtonStepLimit { Scale, TrustRegion };
+
 struct NewtonOptions {
     int max_iterations = 60;
     double tolerance = 1e-6;       // converged when max_i |r_i / r_scale_i| < tolerance
     double fd_relative_step = 1e-6;  // finite-difference step as a fraction of x_scale
     double max_step = 2.0;         // largest step, in units of x_scale (a trust radius)
+    NewtonStepLimit step_limit = NewtonStepLimit::Scale;
+    // After a rejected trial step, the next trial of the same iteration is at most half the rejected one's length
+    // (in x_scale units), besides the damping's increase. Without it the damping's first increases (1e-8 -> 1e-4
+    // relative) leave the step nearly unchanged, and each repeat costs a residual far from x.
+    bool halve_after_rejection = true;
     // Also converged when the full Newton correction predicted by the current Jacobian is below this, in units of
     // x_scale (0: off): the unknowns are then known to that accuracy even where the residual has kinks (faceted
     // contact geometry) and cannot be driven to `tolerance`.

@@ -262,3 +262,64 @@ TEST(NewtonSolverBroyden, StepToleranceAtAJumpWithFreshJacobian) {
 }
 
 }  // namespace
+
+namespace {
+
+using trochlea::NewtonStepLimit;
+
+// r = atan(x) from x0 = 2 without a step limit (max_step 100): the Newton step -atan(2) (1 + 2^2) = -5.54 lands at
+// -3.54 where |atan| is larger, and is rejected. Raising the damping alone needs a relative damping above 0.38 to
+// shorten the step enough (seven rejected trials: 1e-6, 1e-5, ... 1); halving the rejected step's length lands at
+// 2 - 2.77 = -0.77 and is accepted at the second trial. Both end at the root x = 0.
+TEST(NewtonSolver, HalvingAfterARejectedStepSavesTrials) {
+    auto r = [](const Eigen::VectorXd& x, Eigen::VectorXd& out) { out[0] = std::atan(x[0]); };
+    NewtonOptions opt;
+    opt.max_step = 100;
+    opt.tolerance = 1e-12;
+    opt.max_iterations = 1;
+    opt.halve_after_rejection = false;
+    const auto damped = solveNewton(r, Eigen::VectorXd::Constant(1, 2.0), opt);
+    opt.halve_after_rejection = true;
+    const auto halved = solveNewton(r, Eigen::VectorXd::Constant(1, 2.0), opt);
+    // One iteration: the initial residual, one forward difference and the trials.
+    EXPECT_EQ(damped.evaluations, 2 + 8);
+    EXPECT_EQ(halved.evaluations, 2 + 2);
+    EXPECT_NEAR(halved.x[0], 2.0 - 0.5 * std::atan(2.0) * 5.0, 1e-5);  // forward-difference slope
+    for (bool halve : {false, true}) {
+        opt.halve_after_rejection = halve;
+        opt.max_iterations = 60;
+        const auto res = solveNewton(r, Eigen::VectorXd::Constant(1, 2.0), opt);
+        EXPECT_TRUE(res.converged) << res.message;
+        EXPECT_LT(std::abs(res.x[0]), 1e-12);
+    }
+}
+
+// A linear system with a nearly singular direction: r = (x0 - 10, 1e-3 (x1 - 1000)) from 0, step limit 2. The
+// Newton step (10, 1000) lies almost along x1, so cut down to length 2 it moves x0 by only 0.02 per iteration. The
+// trust-region step minimizes |r|^2/2 within the radius: (10 / (1 + mu), 1e-3 / (1e-6 + mu)) with mu ~ 4 for length
+// 2, i.e. (2.000, 2.5e-4) to first order, so x0 is at its root to 1e-3 after 6 iterations (the fifth, from 8, also
+// moves x1) while Scale leaves r0 at 9.88.
+TEST(NewtonSolver, TrustRegionStepFollowsTheWellDeterminedDirection) {
+    auto r = [](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+        out[0] = x[0] - 10;
+        out[1] = 1e-3 * (x[1] - 1000);
+    };
+    NewtonOptions opt;
+    opt.max_step = 2;
+    opt.max_iterations = 1;
+    opt.step_limit = NewtonStepLimit::TrustRegion;
+    const auto one = solveNewton(r, Eigen::VectorXd::Zero(2), opt);
+    EXPECT_NEAR(one.x.norm(), 2.0, 2e-3);   // on the radius, to the bisection's 0.1 %
+    EXPECT_NEAR(one.x[0], 2.0, 2e-3);
+    EXPECT_NEAR(one.x[1], 2.5e-4, 1e-5);    // 1e-3 / (1e-6 + mu), mu = 10 / x0 - 1
+    opt.max_iterations = 6;
+    const auto tr = solveNewton(r, Eigen::VectorXd::Zero(2), opt);
+    opt.step_limit = NewtonStepLimit::Scale;
+    const auto cut = solveNewton(r, Eigen::VectorXd::Zero(2), opt);
+    EXPECT_LT(std::abs(tr.x[0] - 10), 1e-3);
+    EXPECT_NEAR(tr.residual_norm, 1.0, 1e-2);    // r1: x1 has hardly moved
+    EXPECT_NEAR(cut.x[0], 6 * 0.02, 1e-4);       // (10, 1000) cut to length 2, six times
+    EXPECT_NEAR(cut.residual_norm, 10 - 0.12, 1e-3);
+}
+
+}  // namespace
