@@ -367,6 +367,7 @@ void setSeparatingPlane(const MeshCullData& cd, int b, const Vec3& hullLo_T, con
     for (int i = begin; i < end; ++i) sum += cd.normalOrdered_M[i];
     if (!(sum.norm() > 0)) return;
     const Vec3 n_T = X_TA.R() * (sum / sum.norm());
+    const double side = blockSegmentsSide(cd, X_TA, b, n_T, cache);
     double h = SimTK::Infinity;
     const TargetBvh& bvh = cache.bvh;
     bvh.leavesNear(hullLo_T, hullHi_T, kSeparationReach + 2 * kSlack, cache.leafScratch);
@@ -374,11 +375,11 @@ void setSeparatingPlane(const MeshCullData& cd, int b, const Vec3& hullLo_T, con
         const TargetBvh::Node& node = bvh.nodes[leaf];
         for (int j = node.first; j < node.first + node.count; ++j) {
             if (bvh.tri[j].n == Vec3(0)) continue;  // degenerate: never hit
-            const MeshScene::Triangle& T = bvh.scene->triangle(bvh.order[j]);
-            h = std::min({h, SimTK::dot(n_T, T.a), SimTK::dot(n_T, T.b), SimTK::dot(n_T, T.c)});
+            const Vec3* v = &bvh.vertices[3 * j];
+            h = std::min({h, SimTK::dot(n_T, v[0]), SimTK::dot(n_T, v[1]), SimTK::dot(n_T, v[2])});
         }
+        if (!(side < h - kSlack)) return;  // no plane: a triangle reaches the block's side
     }
-    if (!(blockSegmentsSide(cd, X_TA, b, n_T, cache) < h - kSlack)) return;
     blk.sepN_T = n_T;
     blk.sepH = h;
     blk.sepReach = kSeparationReach;
@@ -649,7 +650,14 @@ void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrd
     }
     if (!order.empty()) buildNode(*this, centre, 0, static_cast<int>(order.size()));
     tri.resize(order.size());
-    for (std::size_t j = 0; j < order.size(); ++j) tri[j] = prepareRayTarget(target.triangle(order[j]));
+    vertices.resize(3 * order.size());
+    for (std::size_t j = 0; j < order.size(); ++j) {
+        const MeshScene::Triangle& T = target.triangle(order[j]);
+        tri[j] = prepareRayTarget(T);
+        vertices[3 * j] = T.a;
+        vertices[3 * j + 1] = T.b;
+        vertices[3 * j + 2] = T.c;
+    }
 }
 
 bool TargetBvh::anyLeafOverlaps(const Vec3& lo, const Vec3& hi, double grow) const {

@@ -117,6 +117,7 @@ struct TargetBvh {
     // The prepared triangles in the order of `order` (tri[j] is triangle order[j]): a leaf's triangles, and the
     // triangles of one neighbourhood, lie together in memory. Cache entries and witnesses index this order.
     std::vector<RayTargetTriangle> tri;
+    std::vector<SimTK::Vec3> vertices;  // the vertices a, b, c of triangle order[j] at 3j, 3j + 1, 3j + 2
 
     void build(const MeshScene& target, const std::vector<int>& mortonOrder);
     // True if some leaf box, grown by `grow`, overlaps box [lo, hi].
