@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 namespace trochlea {
 namespace {
@@ -169,6 +170,19 @@ struct FreeSphereRig {
         system.realize(state, SimTK::Stage::Velocity);
         return contact->evaluate(state);
     }
+    // The force on the sphere at `centre` is minus the energy's gradient: central differences of 1 nm along the
+    // normal (z) and a tangential (x) axis, to 1e-6 of the force.
+    void expectForceIsEnergyGradient(const Vec3& centre, const std::string& label) {
+        const Vec3 F = at(centre).force_on_sphere_G;
+        for (int k : {0, 2}) {
+            const double h = 1e-9;
+            Vec3 cp = centre, cm = centre;
+            cp[k] += h;
+            cm[k] -= h;
+            const double slope = -(at(cp).elastic_energy - at(cm).elastic_energy) / (2 * h);
+            EXPECT_NEAR(slope, F[k], 1e-6 * F.norm()) << label << ", axis " << k;
+        }
+    }
 };
 
 // The local law's resultant on a flat at depth d, exact: each element force c sqrt(D(u)) D'(u) dA points at the
@@ -231,16 +245,7 @@ TEST(DistributedSphereContact, DeepOverlapOnAFlatFollowsSneddonsSphere) {
         prev = r.force_on_sphere_G[2];
     }
     // Still the energy's gradient at depth (the measure's slope enters each vertex weight).
-    const Vec3 c0(0.37e-3, -0.21e-3, 0.5 * R);
-    const Vec3 F = rig.at(c0).force_on_sphere_G;
-    for (int k : {0, 2}) {
-        const double h = 1e-9;
-        Vec3 cp = c0, cm = c0;
-        cp[k] += h;
-        cm[k] -= h;
-        const double slope = -(rig.at(cp).elastic_energy - rig.at(cm).elastic_energy) / (2 * h);
-        EXPECT_NEAR(slope, F[k], 1e-6 * F.norm()) << "axis " << k;
-    }
+    rig.expectForceIsEnergyGradient(Vec3(0.37e-3, -0.21e-3, 0.5 * R), "half the radius deep");
 }
 
 TEST(DistributedSphereContact, DeepOverlapMeasureIsSneddonsExpansion) {
@@ -357,16 +362,7 @@ TEST(DistributedSphereContact, DampingAndThePotentialsSlope) {
     // and on 1 mm ones, in the normal and a tangential direction (a sphere slid over a faceted flat).
     for (const int cells : {120, 12}) {
         FreeSphereRig elastic(test::flatGrid(0.006, cells), true, false);
-        const Vec3 c0(0.37e-3, -0.21e-3, kR - d);
-        const Vec3 F = elastic.at(c0).force_on_sphere_G;
-        for (int k : {0, 2}) {
-            const double h = 1e-9;
-            Vec3 cp = c0, cm = c0;
-            cp[k] += h;
-            cm[k] -= h;
-            const double slope = -(elastic.at(cp).elastic_energy - elastic.at(cm).elastic_energy) / (2 * h);
-            EXPECT_NEAR(slope, F[k], 1e-6 * F.norm()) << cells << " cells, axis " << k;
-        }
+        elastic.expectForceIsEnergyGradient(Vec3(0.37e-3, -0.21e-3, kR - d), std::to_string(cells) + " cells");
     }
 }
 
