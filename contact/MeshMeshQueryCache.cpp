@@ -26,10 +26,6 @@ constexpr double kSlack = 1e-10;
 // part's bounds against the far part's; it does not change the result.
 constexpr double kSplitDepth = 5e-3;
 
-// How far (m) around a clear block the separating plane must hold (MeshMeshQueryCache.h, "Clear blocks"): the
-// motion it allows against the target triangles it covers. It does not change the result.
-constexpr double kSeparationReach = 4e-3;
-
 bool boxesOverlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3& bhi, double grow) {
     for (int k = 0; k < 3; ++k) {
         if (alo[k] > bhi[k] + grow || blo[k] - grow > ahi[k]) return false;
@@ -335,77 +331,6 @@ double blockMotion(const Transform& X_TC, int b, MeshRayCache& cache) {
     return (an.dR * cache.centre_C[b] + an.dp).norm() + an.dRnorm * cache.radius[b];
 }
 
-// The largest n.x over the two ends of every segment part of block b at pose X_TC (n in T): with n.x < h for
-// both ends, the whole segment lies in n.x < h.
-double blockSegmentsSide(const MeshCullData& cd, const Transform& X_TC, int b, const Vec3& n_T,
-                         const MeshRayCache& cache) {
-    const Vec3 n_C = ~X_TC.R() * n_T;  // n.(R c + p) = (R^T n).c + n.p
-    const double offset = SimTK::dot(n_T, X_TC.p());
-    const int part = b / cache.rayBlocks;
-    const double sLo = cache.partLo[part], sHi = cache.partHi[part];
-    const int begin = (b % cache.rayBlocks) * cache.blockSize;
-    const int end = std::min(static_cast<int>(cd.order.size()), begin + cache.blockSize);
-    double side = -SimTK::Infinity;
-    for (int i = begin; i < end; ++i) {
-        if (cd.normalOrdered_M[i] == Vec3(0)) continue;
-        const double c = SimTK::dot(n_C, cd.centreOrdered_M[i]), m = SimTK::dot(n_C, cd.normalOrdered_M[i]);
-        side = std::max(side, c - std::min(sLo * m, sHi * m));  // ends c - s n at s = sLo, sHi
-    }
-    return side + offset;
-}
-
-// Sets block b's separating plane at its anchor pose, or none (sepReach 0), after a rebuild left it without
-// entries (MeshMeshQueryCache.h, "Clear blocks").
-void setSeparatingPlane(const MeshCullData& cd, int b, const Vec3& hullLo_T, const Vec3& hullHi_T,
-                        MeshRayCache& cache) {
-    MeshRayCache::Block& blk = cache.blocks[b];
-    blk.sepReach = 0;
-    const Transform& X_TA = cache.anchors[blk.anchor].X_TC;
-    const int begin = (b % cache.rayBlocks) * cache.blockSize;
-    const int end = std::min(static_cast<int>(cd.order.size()), begin + cache.blockSize);
-    Vec3 sum(0);
-    for (int i = begin; i < end; ++i) sum += cd.normalOrdered_M[i];
-    if (!(sum.norm() > 0)) return;
-    const Vec3 n_T = X_TA.R() * (sum / sum.norm());
-    const double side = blockSegmentsSide(cd, X_TA, b, n_T, cache);
-    double h = SimTK::Infinity;
-    const TargetBvh& bvh = cache.bvh;
-    bvh.leavesNear(hullLo_T, hullHi_T, kSeparationReach + 2 * kSlack, cache.leafScratch);
-    for (const int leaf : cache.leafScratch) {
-        const TargetBvh::Node& node = bvh.nodes[leaf];
-        for (int j = node.first; j < node.first + node.count; ++j) {
-            if (bvh.tri[j].n == Vec3(0)) continue;  // degenerate: never hit
-            const Vec3* v = &bvh.vertices[3 * j];
-            h = std::min({h, SimTK::dot(n_T, v[0]), SimTK::dot(n_T, v[1]), SimTK::dot(n_T, v[2])});
-        }
-        if (!(side < h - kSlack)) return;  // no plane: a triangle reaches the block's side
-    }
-    blk.sepN_T = n_T;
-    blk.sepH = h;
-    blk.sepReach = kSeparationReach;
-    ++cache.separatingPlanes;
-}
-
-// Whether block b, without entries and moved by `moved` since its anchor, is still separated from every target
-// triangle by its plane at pose X_TC. If so, the block is re-anchored at X_TC: triangles beyond the plane's reach
-// are now at least sepReach - moved away, those within it at least the segments' clearance from the plane, and
-// validFor becomes the smaller of the two, so the calls that follow skip it on the motion bound alone.
-bool reseparate(const MeshCullData& cd, const Transform& X_TC, int b, double moved, MeshRayCache& cache) {
-    MeshRayCache::Block& blk = cache.blocks[b];
-    if (!(blk.sepReach > 0 && moved < blk.sepReach - 2 * kSlack)) return false;
-    const double clearance = blk.sepH - kSlack - blockSegmentsSide(cd, X_TC, b, blk.sepN_T, cache);
-    if (!(clearance > 0)) return false;
-    const int a = anchorFor(X_TC, cache);
-    ++cache.anchors[a].users;
-    --cache.anchors[blk.anchor].users;
-    blk.anchor = a;
-    blk.sepReach -= moved + kSlack;
-    blk.validFor = std::min(clearance, blk.sepReach) - kSlack;
-    blk.byPlane = true;
-    ++cache.separatedKeeps;
-    return true;
-}
-
 // The frontier of box [lo, hi] grown by `grow`: in depth-first order (left child first, as the descents), the
 // nodes whose grown boxes overlap it and that are leaves or hold at most kFrontierTriangles triangles. Returns the
 // number of boxes tested.
@@ -521,17 +446,18 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
                 continue;
             }
             for (int j = node.first; j < node.first + node.count; ++j) {
-                const RayTargetTriangle& T = bvh.tri[j];
+                const int k = bvh.order[j];
+                const RayTargetTriangle& T = bvh.tri[k];
                 if (T.n == Vec3(0)) continue;
                 ++prismTests;
                 if (!segmentMeetsPrism(T, o, dir, sLo, sHi, search + 2 * kSlack)) continue;
                 ++gapTests;
                 const double gap = segmentTriangleGap(T, o, dir, sLo, sHi);
                 if (gap <= reach) {
-                    blk.entries.push_back({j, roundedDown(std::max(0.0, gap - kSlack))});
+                    blk.entries.push_back({k, roundedDown(std::max(0.0, gap - kSlack))});
                 } else if (gap < nextGap) {
                     nextGap = gap;
-                    nextTarget = j;
+                    nextTarget = k;
                     search = std::max(cache.margin, std::min(search, nextGap));
                 }
             }
@@ -554,9 +480,6 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     if (!anyNear) {
         blk.validFor = std::max(search, bvh.boxClearance(hullLo, hullHi, cache.farMargin) - kSlack);
     }
-    blk.sepReach = 0;
-    blk.byPlane = false;
-    if (blk.entries.empty()) setSeparatingPlane(cd, b, hullLo, hullHi, cache);
     blk.near = true;
     ++cache.blockRebuilds;
     cache.nodeTests += nodeTests;
@@ -576,11 +499,8 @@ void classify(const MeshCullData& cd, const Transform& X_TC, MeshRayCache& cache
             blk.near = false;
             if (blk.anchor >= 0) --cache.anchors[blk.anchor].users;
             blk.anchor = -1;
-        } else if (!blk.near) {
+        } else if (!blk.near || !(blockMotion(X_TC, b, cache) < blk.validFor)) {
             rebuildBlock(cd, X_TC, b, cache);
-        } else {
-            const double moved = blockMotion(X_TC, b, cache);
-            if (!(moved < blk.validFor) && !reseparate(cd, X_TC, b, moved, cache)) rebuildBlock(cd, X_TC, b, cache);
         }
     }
     cache.classified = true;
@@ -641,6 +561,8 @@ double segmentTriangleGap(const RayTargetTriangle& T, const Vec3& o, const Vec3&
 void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrder) {
     scene = &target;
     order = mortonOrder;
+    tri.resize(target.triangleCount());
+    for (int t = 0; t < target.triangleCount(); ++t) tri[t] = prepareRayTarget(target.triangle(t));
     nodes.clear();
     nodes.reserve(2 * (order.size() / kLeafSize + 1));
     std::vector<Vec3> centre(target.triangleCount());
@@ -649,15 +571,6 @@ void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrd
         centre[t] = (T.a + T.b + T.c) / 3.0;
     }
     if (!order.empty()) buildNode(*this, centre, 0, static_cast<int>(order.size()));
-    tri.resize(order.size());
-    vertices.resize(3 * order.size());
-    for (std::size_t j = 0; j < order.size(); ++j) {
-        const MeshScene::Triangle& T = target.triangle(order[j]);
-        tri[j] = prepareRayTarget(T);
-        vertices[3 * j] = T.a;
-        vertices[3 * j + 1] = T.b;
-        vertices[3 * j + 2] = T.c;
-    }
 }
 
 bool TargetBvh::anyLeafOverlaps(const Vec3& lo, const Vec3& hi, double grow) const {
@@ -791,7 +704,7 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
             moved = blockMotion(X_TC, b, cache);
         } else {
             moved = blockMotion(X_TC, b, cache);
-            if (!(moved < blk.validFor) && !reseparate(cd, X_TC, b, moved, cache)) {
+            if (!(moved < blk.validFor)) {
                 rebuildBlock(cd, X_TC, b, cache);
                 moved = blockMotion(X_TC, b, cache);  // < 3/4 margin from a predicted anchor, else 0
             }
@@ -825,7 +738,7 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
             ++tested;
             // The nearest accepted hit over the whole depth range among both parts' candidates (a triangle in
             // both is tested twice, with the same answer).
-            int bestJ = -1;  // position in the BVH order
+            int bestK = -1;
             double bestD = SimTK::Infinity;
             for (int q = 0; q < active; ++q) {
                 const int e0 = part[q]->start[i - begin], e1 = part[q]->start[i - begin + 1];
@@ -835,21 +748,21 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
                     ++tests;
                     double d;
                     if (!exactRayHit(tri[en.target], o, dir, cache.lo, cache.hi, d)) continue;
-                    if (d < bestD || (d == bestD && cache.bvh.order[en.target] < cache.bvh.order[bestJ])) {
+                    if (d < bestD || (d == bestD && en.target < bestK)) {
                         bestD = d;
-                        bestJ = en.target;
+                        bestK = en.target;
                     }
                 }
             }
-            if (bestJ < 0) continue;
+            if (bestK < 0) continue;
             const int t = cd.order[i];
             TriangleOverlap ov;
             ov.casting_triangle = t;
             ov.casting_position = i;
-            ov.target_triangle = cache.bvh.order[bestJ];
+            ov.target_triangle = bestK;
             ov.depth = bestD;
             ov.hit_point_T = o + bestD * dir;
-            ov.hit_normal_T = tri[bestJ].n;
+            ov.hit_normal_T = tri[bestK].n;
             ws.overlaps.push_back(ov);
             ws.depth[t] = bestD;
         }

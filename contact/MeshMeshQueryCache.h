@@ -17,17 +17,6 @@
 // at a pose extrapolated half a margin ahead along its motion since its last anchor (when the block's motion
 // bound from there to the current pose is below 3/4 of the margin), so its lists stay valid for about 1.5
 // margins of further motion instead of one.
-// Clear blocks. A block without entries also stays clear beyond validFor while a plane separates it: at its
-// rebuild, every target triangle within sepReach of the block's bounds (its BVH leaf boxes grown by sepReach meet
-// them) has all three vertices on the far side n.x >= h of a plane fixed in T, its normal n the mean of the
-// block's casting normals. A segment point then meets no target triangle while (a) the block has moved by less
-// than sepReach since the anchor (triangles beyond it stay farther than sepReach minus the motion) and (b) every
-// segment's two ends lie on the near side n.x < h - kSlack at the current pose (a segment is convex, so all of it
-// does; the triangles with their edge tolerance lie at n.x >= h - 1e-12). When its motion reaches validFor, such a
-// block is re-anchored at the current pose instead of rebuilt: sepReach shrinks by the motion, and validFor becomes
-// the smaller of that and the segments' clearance from the plane (h - max n.x), a distance to every target
-// triangle. A sliding contact keeps blocks beside the contact at about the same clearance while they move many
-// clearances along the surface; the plane spares them the rebuilds that the motion bound alone would need.
 // Two parts per segment. Each segment is cut at depth kSplitDepth into a near part [min, split] and a far part
 // [split, max] (when the range spans it), and each part has its own blocks, bounds, anchors and lists, built with
 // gap bounds of that part: a target triangle hit at depth s lies within the motion of the part that contains s,
@@ -114,10 +103,7 @@ struct TargetBvh {
     const MeshScene* scene = nullptr;
     std::vector<Node> nodes;
     std::vector<int> order;
-    // The prepared triangles in the order of `order` (tri[j] is triangle order[j]): a leaf's triangles, and the
-    // triangles of one neighbourhood, lie together in memory. Cache entries and witnesses index this order.
-    std::vector<RayTargetTriangle> tri;
-    std::vector<SimTK::Vec3> vertices;  // the vertices a, b, c of triangle order[j] at 3j, 3j + 1, 3j + 2
+    std::vector<RayTargetTriangle> tri;  // by triangle index
 
     void build(const MeshScene& target, const std::vector<int>& mortonOrder);
     // True if some leaf box, grown by `grow`, overlaps box [lo, hi].
@@ -132,7 +118,7 @@ struct TargetBvh {
 // Cached candidate lists for one (casting, target) pair and one set of options; lives in MeshOverlapWorkspace.
 struct MeshRayCache {
     struct Entry {
-        std::int32_t target;  // position in TargetBvh::order (the triangle is order[target])
+        std::int32_t target;
         float gap;  // lower bound of the anchor segment's distance to the target triangle, m, rounded down
     };
     // A pose at which some blocks' lists were built, shared by them; motion since then is computed once per call.
@@ -160,14 +146,7 @@ struct MeshRayCache {
         double validFor = 0;         // m: the lists hold while the block's segments move by less than this
                                      // (>= the margin: the smallest gap bound of a triangle not listed)
         int witness = -1;            // the unlisted target triangle with that smallest gap at the last rebuild
-                                     // (-1: none found; its position in TargetBvh::order); where the next
-                                     // rebuild's search starts
-        // Separating plane of a block without entries (sepReach > 0; see "Clear blocks" above), frame T: every
-        // target triangle within sepReach of the block's bounds at its anchor has n.x >= h at all its vertices.
-        SimTK::Vec3 sepN_T{0};
-        double sepH = 0;
-        double sepReach = 0;         // m, from the segments at the current anchor; 0: no plane
-        bool byPlane = false;        // validFor set by the plane at a re-anchoring (not by a rebuild's search)
+                                     // (-1: none found); where the next rebuild's search starts
         std::vector<int> start;      // per triangle of the block: entries[start[i], start[i + 1])
         std::vector<Entry> entries;  // per triangle sorted by (gap, target)
     };
@@ -212,9 +191,6 @@ struct MeshRayCache {
     // Anchor motion terms computed, and near blocks shown valid with nothing to test by the accumulated bound
     // (Anchor::movedAt) without them, since construction (diagnostics).
     long long anchorUpdates = 0, boundSkips = 0;
-    // Clear blocks re-anchored by their separating plane instead of rebuilt, and rebuilds that gave a plane,
-    // since construction (diagnostics).
-    long long separatedKeeps = 0, separatingPlanes = 0;
     int lastNearBlocks = 0, lastExactTests = 0;
 
     // Forgets every list and classification (the next call is cold); the target BVH is kept.

@@ -426,9 +426,7 @@ double segmentTriangleDistance(const MeshScene::Triangle& T, const Vec3& o, cons
 // validFor from each of the block's segments at its anchor pose. Checked by brute force over all target triangles
 // for every near block without entries (validFor from the search beyond the margin, which starts at the last
 // rebuild's nearest unlisted triangle, Block::witness) at two poses of a slide into contact from 2 mm clear;
-// where a block has a witness and validFor is above the margin, validFor is the witness's gap (less kSlack). Then
-// the same at four poses of a slide 6 mm along the surface at 1 mm clearance, where clear blocks are re-anchored
-// by their separating planes (validFor from the plane's clearance and reach, MeshMeshQueryCache.h "Clear blocks").
+// where a block has a witness and validFor is above the margin, validFor is the witness's gap (less kSlack).
 TEST(ElasticFoundationCache, ClearBlocksAreAtLeastValidForFromEveryTargetTriangle) {
     const Implant& c = implant();
     ElasticFoundationOptions opt;
@@ -445,18 +443,13 @@ TEST(ElasticFoundationCache, ClearBlocksAreAtLeastValidForFromEveryTargetTriangl
     }
     MeshOverlapWorkspace warm;
     EfContactResult r;
-    int checked = 0, byWitness = 0, byPlane = 0, closeCalls = 0;
-    std::vector<Transform> poses;
+    int checked = 0, byWitness = 0, closeCalls = 0;
     for (int k = 0; k <= 40; ++k) {
         const double f = k / 40.0;
-        poses.emplace_back(Rotation(SimTK::convertDegreesToRadians(3.0) * f, SimTK::ZAxis),
-                           c.nominal + Vec3(2.4e-3 * f, -2.5e-3 * (1 - f), 0));
-    }
-    for (int k = 0; k <= 120; ++k) poses.emplace_back(Rotation(), c.nominal + Vec3(5e-5 * k, -1.5e-3, 0));
-    for (int k = 0; k < static_cast<int>(poses.size()); ++k) {
-        const Transform& X = poses[k];
+        const Transform X(Rotation(SimTK::convertDegreesToRadians(3.0) * f, SimTK::ZAxis),
+                          c.nominal + Vec3(2.4e-3 * f, -2.5e-3 * (1 - f), 0));
         evaluateElasticFoundation(*c.insert, *c.femur, X, Transform(), opt, warm, r);
-        if (k != 15 && k != 35 && k != 81 && k != 121 && k != 141 && k != 161) continue;
+        if (k != 15 && k != 35) continue;
         const MeshRayCache& cache = warm.cache;
         const MeshCullData& cd = warm.casting;
         for (int b = 0; b < static_cast<int>(cache.blocks.size()); ++b) {
@@ -472,7 +465,7 @@ TEST(ElasticFoundationCache, ClearBlocksAreAtLeastValidForFromEveryTargetTriangl
                 const Vec3 o = map_TC.apply(cd.centreOrdered_M[i]), dir = -map_TC.rotate(cd.normalOrdered_M[i]);
                 const double sLo = cache.partLo[part], sHi = cache.partHi[part];
                 if (blk.witness >= 0) {
-                    const double gap = segmentTriangleGap(tri[cache.bvh.order[blk.witness]], o, dir, sLo, sHi);
+                    const double gap = segmentTriangleGap(tri[blk.witness], o, dir, sLo, sHi);
                     if (std::abs(gap - 1e-10 - blk.validFor) < 1e-15) witnessGives = true;
                 }
                 Vec3 segLo, segHi;  // the segment's bounds: their distance to a triangle's box is a lower bound
@@ -496,20 +489,16 @@ TEST(ElasticFoundationCache, ClearBlocksAreAtLeastValidForFromEveryTargetTriangl
                 }
             }
             ++checked;
-            if (blk.byPlane) {
-                ++byPlane;
-            } else if (blk.witness >= 0 && blk.validFor > opt.cache_margin + 1e-9) {
+            if (blk.witness >= 0 && blk.validFor > opt.cache_margin + 1e-9) {
                 EXPECT_TRUE(witnessGives) << "pose " << k << " block " << b;
                 ++byWitness;
             }
         }
     }
-    std::printf("clear near blocks checked %d (validFor from a witness: %d, from a separating plane: %d), "
-                "triangles within validFor by box and gap bound (distance computed): %d\n", checked, byWitness,
-                byPlane, closeCalls);
+    std::printf("clear near blocks checked %d (validFor from a witness: %d), triangles within validFor "
+                "by box and gap bound (distance computed): %d\n", checked, byWitness, closeCalls);
     EXPECT_GT(checked, 100);
     EXPECT_GT(byWitness, 50);
-    EXPECT_GT(byPlane, 20);
 }
 
 // The cached exact cast against the Embree-ray reference (float ray traversal choosing the hit triangle, depth
