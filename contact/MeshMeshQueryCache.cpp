@@ -446,18 +446,17 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
                 continue;
             }
             for (int j = node.first; j < node.first + node.count; ++j) {
-                const int k = bvh.order[j];
-                const RayTargetTriangle& T = bvh.tri[k];
+                const RayTargetTriangle& T = bvh.tri[j];
                 if (T.n == Vec3(0)) continue;
                 ++prismTests;
                 if (!segmentMeetsPrism(T, o, dir, sLo, sHi, search + 2 * kSlack)) continue;
                 ++gapTests;
                 const double gap = segmentTriangleGap(T, o, dir, sLo, sHi);
                 if (gap <= reach) {
-                    blk.entries.push_back({k, roundedDown(std::max(0.0, gap - kSlack))});
+                    blk.entries.push_back({j, roundedDown(std::max(0.0, gap - kSlack))});
                 } else if (gap < nextGap) {
                     nextGap = gap;
-                    nextTarget = k;
+                    nextTarget = j;
                     search = std::max(cache.margin, std::min(search, nextGap));
                 }
             }
@@ -561,8 +560,6 @@ double segmentTriangleGap(const RayTargetTriangle& T, const Vec3& o, const Vec3&
 void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrder) {
     scene = &target;
     order = mortonOrder;
-    tri.resize(target.triangleCount());
-    for (int t = 0; t < target.triangleCount(); ++t) tri[t] = prepareRayTarget(target.triangle(t));
     nodes.clear();
     nodes.reserve(2 * (order.size() / kLeafSize + 1));
     std::vector<Vec3> centre(target.triangleCount());
@@ -571,6 +568,8 @@ void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrd
         centre[t] = (T.a + T.b + T.c) / 3.0;
     }
     if (!order.empty()) buildNode(*this, centre, 0, static_cast<int>(order.size()));
+    tri.resize(order.size());
+    for (std::size_t j = 0; j < order.size(); ++j) tri[j] = prepareRayTarget(target.triangle(order[j]));
 }
 
 bool TargetBvh::anyLeafOverlaps(const Vec3& lo, const Vec3& hi, double grow) const {
@@ -738,7 +737,7 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
             ++tested;
             // The nearest accepted hit over the whole depth range among both parts' candidates (a triangle in
             // both is tested twice, with the same answer).
-            int bestK = -1;
+            int bestJ = -1;  // position in the BVH order
             double bestD = SimTK::Infinity;
             for (int q = 0; q < active; ++q) {
                 const int e0 = part[q]->start[i - begin], e1 = part[q]->start[i - begin + 1];
@@ -748,21 +747,21 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
                     ++tests;
                     double d;
                     if (!exactRayHit(tri[en.target], o, dir, cache.lo, cache.hi, d)) continue;
-                    if (d < bestD || (d == bestD && en.target < bestK)) {
+                    if (d < bestD || (d == bestD && cache.bvh.order[en.target] < cache.bvh.order[bestJ])) {
                         bestD = d;
-                        bestK = en.target;
+                        bestJ = en.target;
                     }
                 }
             }
-            if (bestK < 0) continue;
+            if (bestJ < 0) continue;
             const int t = cd.order[i];
             TriangleOverlap ov;
             ov.casting_triangle = t;
             ov.casting_position = i;
-            ov.target_triangle = bestK;
+            ov.target_triangle = cache.bvh.order[bestJ];
             ov.depth = bestD;
             ov.hit_point_T = o + bestD * dir;
-            ov.hit_normal_T = tri[bestK].n;
+            ov.hit_normal_T = tri[bestJ].n;
             ws.overlaps.push_back(ov);
             ws.depth[t] = bestD;
         }

@@ -103,7 +103,9 @@ struct TargetBvh {
     const MeshScene* scene = nullptr;
     std::vector<Node> nodes;
     std::vector<int> order;
-    std::vector<RayTargetTriangle> tri;  // by triangle index
+    // The prepared triangles in the order of `order` (tri[j] is triangle order[j]): a leaf's triangles, and the
+    // triangles of one neighbourhood, lie together in memory. Cache entries and witnesses index this order.
+    std::vector<RayTargetTriangle> tri;
 
     void build(const MeshScene& target, const std::vector<int>& mortonOrder);
     // True if some leaf box, grown by `grow`, overlaps box [lo, hi].
@@ -118,7 +120,7 @@ struct TargetBvh {
 // Cached candidate lists for one (casting, target) pair and one set of options; lives in MeshOverlapWorkspace.
 struct MeshRayCache {
     struct Entry {
-        std::int32_t target;
+        std::int32_t target;  // position in TargetBvh::order (the triangle is order[target])
         float gap;  // lower bound of the anchor segment's distance to the target triangle, m, rounded down
     };
     // A pose at which some blocks' lists were built, shared by them; motion since then is computed once per call.
@@ -146,6 +148,7 @@ struct MeshRayCache {
         double validFor = 0;         // m: the lists hold while the block's segments move by less than this
                                      // (>= the margin: the smallest gap bound of a triangle not listed)
         int witness = -1;            // the unlisted target triangle with that smallest gap at the last rebuild
+                                     // (its position in TargetBvh::order)
                                      // (-1: none found); where the next rebuild's search starts
         std::vector<int> start;      // per triangle of the block: entries[start[i], start[i + 1])
         std::vector<Entry> entries;  // per triangle sorted by (gap, target)

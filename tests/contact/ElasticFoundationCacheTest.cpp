@@ -465,7 +465,7 @@ TEST(ElasticFoundationCache, ClearBlocksAreAtLeastValidForFromEveryTargetTriangl
                 const Vec3 o = map_TC.apply(cd.centreOrdered_M[i]), dir = -map_TC.rotate(cd.normalOrdered_M[i]);
                 const double sLo = cache.partLo[part], sHi = cache.partHi[part];
                 if (blk.witness >= 0) {
-                    const double gap = segmentTriangleGap(tri[blk.witness], o, dir, sLo, sHi);
+                    const double gap = segmentTriangleGap(tri[cache.bvh.order[blk.witness]], o, dir, sLo, sHi);
                     if (std::abs(gap - 1e-10 - blk.validFor) < 1e-15) witnessGives = true;
                 }
                 Vec3 segLo, segHi;  // the segment's bounds: their distance to a triangle's box is a lower bound
