@@ -28,13 +28,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(TBB REQUIRED)
 
-# Version and git hash are stamped into every output file header.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE TROCHLEA_GIT_HASH
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TROCHLEA_GIT_HASH)
-  set(TROCHLEA_GIT_HASH "unknown")
-endif()
+# Version and git hash are stamped into every output file header. The hash is taken at every build (not only at
+# configure time), so a rebuilt binary never reports an older commit; "-modified" marks a tree with local changes.
+set(TROCHLEA_GIT_HASH_HEADER "${CMAKE_BINARY_DIR}/generated/trochlea_git_hash.h")
+set(TROCHLEA_GIT_HASH_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+  -DOUTPUT=${TROCHLEA_GIT_HASH_HEADER} -P ${CMAKE_SOURCE_DIR}/cmake/GitHash.cmake)
+execute_process(COMMAND ${TROCHLEA_GIT_HASH_COMMAND})
+add_custom_target(trochlea_git_hash ALL COMMAND ${TROCHLEA_GIT_HASH_COMMAND}
+  BYPRODUCTS ${TROCHLEA_GIT_HASH_HEADER} COMMENT "" VERBATIM)
 set(TROCHLEA_DATA_DIR "${CMAKE_SOURCE_DIR}/data")
 # The shared folder (the DM knee's geometry for the tests that use it); a worktree elsewhere passes -DTROCHLEA_SHARED_DIR.
 if(NOT DEFINED TROCHLEA_SHARED_DIR)

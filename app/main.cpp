@@ -1,5 +1,6 @@
 // trochlea command line: a thin shell over the libraries. Subcommands: run, check, geometry, study, compare, plot.
 #include "app/Commands.h"
+#include "trochlea_git_hash.h"
 
 #include <cstring>
 #include <iostream>

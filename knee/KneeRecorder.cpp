@@ -3,6 +3,7 @@
 #include "engine/Units.h"
 #include "knee/BisectOffset.h"
 #include "knee/KneeCoordinates.h"
+#include "trochlea_git_hash.h"
 
 #include <algorithm>
 #include <cmath>
@@ -112,7 +113,11 @@ CsvTable KneeRecorder::makeTable(const std::string& activity) const {
         t.addComment("tf_contact: elastic-foundation load (sum of pressure x area) on the tibial insert, medial and "
                      "lateral by the sign of z in the tibia frame; tf_*_cop_x/z: centres of pressure in the tibia "
                      "frame");
-    if (dynamic_) t.addComment("time_s: simulated time from the starting equilibrium; eq_* columns: the start's");
+    if (dynamic_)
+        t.addComment("time_s: simulated time from the starting equilibrium; eq_* columns: the starting "
+                     "equilibrium's solve, in the first row (time 0) only");
+    t.addComment("NaN: not applicable in that row (a centre of pressure or rim angle without contact, pt_quad_ratio "
+                 "without quadriceps force, eq_* columns of rows that are not an equilibrium solve)");
     if (options_.muscles)
         t.addComment("<muscle>_moment_arm_mm: moment about the knee's flexion axis (femoral Z through the tibial "
                      "path's axis point) of the bundle's pull on the patella per unit tension (r x f), extension "
