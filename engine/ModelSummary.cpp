@@ -272,6 +272,15 @@ std::string summarizeModel(const ModelDescription& m) {
             << num(s.damping) << " s/m; patellar sphere "
             << (s.sphere_radius ? "radius " + num(units::toMm(*s.sphere_radius)) + " mm at " + mmOf(*s.sphere_centre_P)
                                 : std::string("the button's")) << "\n";
+    } else if (m.pf_contact.model == PfContactModel::Model::Mesh) {
+        const PfContactModel& c = m.pf_contact;
+        out << "PF contact: elastic foundation, button mesh (casting) on the femoral component (rigid), the "
+            << "button's layer E " << mpaOf(m.patellar_button.material.youngs_modulus_pa) << ", Poisson ratio "
+            << num(m.patellar_button.material.poisson_ratio) << ", thickness "
+            << (c.layer_thickness > 0 ? mmOf(c.layer_thickness)
+                                      : std::string("the button mesh's extent along its cap axis"))
+            << ", " << (c.nonlinear ? "nonlinear" : "linear") << " law, depths 0 to " << mmOf(c.max_proximity)
+            << ", Hunt-Crossley c_H " << num(c.hunt_crossley_damping) << " s/m\n";
     } else
     out << "PF contact: Hertz sphere-to-mesh ("
         << (m.pf_contact.distributed_pressure ? "distributed pressure" : "one force per contact region")

@@ -41,6 +41,20 @@ TEST(ModelSummary, DefaultModelInFileUnits) {
     expectContains(s, "TF contact: elastic foundation femoral component vs tibial insert, E 46.3 MPa");
 }
 
+TEST(ModelSummary, MeshPfContactIsNamedWithItsLayer) {
+    const char* pf = "  use_mesh_curvature: true\n";
+    const std::string s = summarizeModel(test::parseAsDefault(test::editedDefault(
+        pf, std::string(pf) + "  model: mesh\n  layer_thickness_mm: 8\n  max_proximity_mm: 1.5\n  law: nonlinear\n")));
+    expectContains(s,
+                   "PF contact: elastic foundation, button mesh (casting) on the femoral component (rigid), the "
+                   "button's layer E 550 MPa, Poisson ratio 0.46, thickness 8 mm, nonlinear law, depths 0 to 1.5 mm, "
+                   "Hunt-Crossley c_H 0.5 s/m\n");
+    EXPECT_EQ(s.find("Hertz"), std::string::npos) << s;
+    const std::string d =
+        summarizeModel(test::parseAsDefault(test::editedDefault(pf, std::string(pf) + "  model: mesh\n")));
+    expectContains(d, "thickness the button mesh's extent along its cap axis, linear law, depths 0 to 2 mm");
+}
+
 TEST(ModelSummary, ShowsEditedPlacementAndSpringDamper) {
     std::string t = test::editedDefault("  thickness_mm: 0\n", "  thickness_mm: 2\n");
     t.replace(t.find("\n  tilt_deg: 0\n"), 15, "\n  tilt_deg: -5\n");
