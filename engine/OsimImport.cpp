@@ -378,6 +378,27 @@ private:
             if (!p.lumped)
                 m_.import_notes.push_back("contact pair '" + p.name + "': non-lumped layers are treated as lumped");
         }
+        // The patellofemoral pair's layer for pf_contact model: mesh (the default PF model stays the Hertz sphere):
+        // its two layers' thicknesses summed (the lumped h of Bei & Fregly, also the series stiffness of two equal
+        // layers), its rays' max_proximity and its law. E and nu are the button's (patellar_button.material).
+        for (const auto& p : m_.contact_pairs) {
+            const bool patellaFemur = (p.casting.body == BodyId::Patella && p.target.body == BodyId::Femur) ||
+                                      (p.casting.body == BodyId::Femur && p.target.body == BodyId::Patella);
+            if (!patellaFemur) continue;
+            m_.pf_contact.layer_thickness = p.casting.thickness + p.target.thickness;
+            m_.pf_contact.max_proximity = p.max_proximity;
+            m_.pf_contact.nonlinear = p.nonlinear;
+            m_.import_notes.push_back(
+                "contact pair '" + p.name + "': with pf_contact model: mesh the button's layer is the pair's: "
+                "thickness " + fmt(units::toMm(m_.pf_contact.layer_thickness)) + " mm (the two meshes' summed), "
+                "depths 0 to " + fmt(units::toMm(p.max_proximity)) + " mm, " + (p.nonlinear ? "nonlinear" : "linear") +
+                " law, the button mesh's E and nu" +
+                (p.casting.material.youngs_modulus_pa != p.target.material.youngs_modulus_pa ||
+                         p.casting.material.poisson_ratio != p.target.material.poisson_ratio
+                     ? std::string(" (the two meshes' materials differ; OpenSim's lumped layer uses their means)")
+                     : std::string()));
+            break;
+        }
         // The implants: the femoral and patellar meshes of the PF pair, else the first mesh on each body.
         const ContactSurfaceDescription* part[3] = {nullptr, nullptr, nullptr};
         for (const auto& p : m_.contact_pairs)

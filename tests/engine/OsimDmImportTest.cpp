@@ -222,6 +222,22 @@ TEST(OsimDm, ContactPairParametersAndTriangleCounts) {
     }
 }
 
+TEST(OsimDm, PfPairLayerGoesToTheMeshPfModelAndTheSphereStaysTheDefault) {
+    REQUIRE_DM();
+    const ModelDescription& m = dm()->model;
+    EXPECT_EQ(m.pf_contact.model, PfContactModel::Model::Sphere);
+    const auto* pf = find("Smith2018ArticularContactForce", "pf_contact");
+    // OpenSim's lumped layer: the patella_implant's and femur_implant's thickness summed (5 + 5 mm).
+    EXPECT_DOUBLE_EQ(m.pf_contact.layer_thickness,
+                     numberIn(find("Smith2018ContactMesh", "patella_implant"), "thickness") +
+                         numberIn(find("Smith2018ContactMesh", "femur_implant"), "thickness"));
+    EXPECT_NEAR(m.pf_contact.layer_thickness, 0.010, 1e-15);
+    EXPECT_DOUBLE_EQ(m.pf_contact.max_proximity, numberIn(pf, "max_proximity"));
+    EXPECT_FALSE(m.pf_contact.nonlinear);  // elastic_foundation_formulation linear
+    EXPECT_NEAR(m.patellar_button.material.youngs_modulus_pa, 46.3e6, 1);
+    EXPECT_NEAR(m.patellar_button.material.poisson_ratio, 0.46, 1e-12);
+}
+
 TEST(OsimDm, CoordinateDefaultsAreTheStartingPose) {
     REQUIRE_DM();
     const ModelDescription& m = dm()->model;
