@@ -6,6 +6,7 @@
 #include "engine/ModelLoader.h"
 #include "engine/Units.h"
 #include "knee/Activity.h"
+#include "knee/EdgeLoading.h"
 #include "knee/KneeModel.h"
 #include "studies/MpflGraft.h"
 
@@ -145,6 +146,8 @@ int runCommand(const std::vector<std::string>& args) {
         std::filesystem::create_directories(out);
         const std::string csv = (std::filesystem::path(out) / "results.csv").string();
         result.table.addComment("model file: " + std::filesystem::absolute(model).string());
+        const std::string edge = edgeLoadingWarning(result.table, knee);
+        if (!edge.empty()) result.table.addComment(edge);
         if (!result.ok) {  // the reason in the file too; the rows so far follow, the last one the last state sampled
             result.table.addComment("status: failed: " + result.failure + " (the last row is the last sample: its "
                                     "tibia and patella coordinates are the state there)");
@@ -157,6 +160,7 @@ int runCommand(const std::vector<std::string>& args) {
         const double run_s = std::chrono::duration<double>(t2 - t1).count();
         std::printf("%zu rows written to %s (model build %.3f s, %s %.3f s)\n", result.table.rows().size(),
                     csv.c_str(), build_s, activity.c_str(), run_s);
+        if (!edge.empty()) std::cerr << "trochlea run: " << edge << "\n";
         if (!result.ok) {
             std::cerr << "trochlea run: " << result.failure << "\n";
             return 3;

@@ -3,6 +3,7 @@
 #include "engine/CsvTable.h"
 #include "engine/Error.h"
 #include "knee/Activity.h"
+#include "knee/EdgeLoading.h"
 #include "knee/KneeModel.h"
 #include "knee/QuasiStaticSweep.h"
 #include "studies/MpflGraft.h"
@@ -60,6 +61,8 @@ CaseOutcome runCase(const Study& study, const StudyCase& c, const StudyRunOption
             result.failure = buf + result.failure;
         }
         for (const auto& line : caseComments(study, c)) result.table.addComment(line);
+        const std::string edge = edgeLoadingWarning(result.table, knee);
+        if (!edge.empty()) result.table.addComment(edge);
         if (result.ok) {
             result.table.addComment("status: complete");
             result.table.write(csv);
