@@ -425,8 +425,9 @@ private:
         m_.patellar_button.material = part[2]->material;
         m_.import_summary.push_back("implants: femoral component " + part[0]->name + ", tibial insert " +
                                     (part[1] ? part[1]->name : std::string("built-in")) + ", patellar button " +
-                                    part[2]->name + "; their materials are the contact meshes' (E, nu) and feed "
-                                    "the sphere-to-mesh Hertz contact of the foundation");
+                                    part[2]->name + "; their materials are the contact meshes' (E, nu): the "
+                                    "tibiofemoral foundation's, and the PF contact's (the sphere model's Hertz by "
+                                    "default, the button's layer with pf_contact model: mesh)");
         m_.import_notes.push_back("trochlear sulcus: found on the femoral component mesh (the groove's deepest "
                                   "point on sections across the trochlea); BOI uses it");
         buttonLandmarks(*part[2]);
