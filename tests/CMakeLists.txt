@@ -18,6 +18,8 @@ foreach(area engine bodies forces contact knee studies)
     gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+# The knee tests press DM's button on the contact tests' meshes (test::flatGrid).
+target_sources(test_knee PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/contact/ContactTestMeshes.cpp)
 
 # The command line, end to end.
 add_test(NAME cli.commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:trochlea>

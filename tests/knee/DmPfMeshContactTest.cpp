@@ -9,6 +9,7 @@
 //    femoral mesh at 90 deg.
 #include "KneeTestModels.h"
 #include "TestPaths.h"
+#include "contact/ContactTestMeshes.h"
 
 #include "bodies/ImplantGeometry.h"
 #include "contact/ElasticFoundationContact.h"
@@ -35,29 +36,15 @@ using SimTK::Vec3;
 
 namespace {
 
-// The DM.osim pf_contact values of data/models/dm_pf_mesh.yaml (docs/model-file.md, "The DM knee's PF contact").
+// DM.osim imported with pf_contact model: mesh, as data/models/dm_pf_mesh.yaml selects (docs/model-file.md,
+// "The DM knee's PF contact").
 ModelDescription dmWithMeshPf(const std::string& dir) {
     ModelDescription d = loadAnyModel(dir + "/DM.osim");
-    d.pf_contact.model = PfContactModel::Model::Mesh;
-    d.pf_contact.layer_thickness = 0.010;  // JAM lumped h: button 5 mm + femoral component 5 mm
-    d.pf_contact.max_proximity = 0.020;    // DM.osim pf_contact max_proximity
-    d.pf_contact.nonlinear = false;        // elastic_foundation_formulation linear
+    d.pf_contact.model = PfContactModel::Model::Mesh;  // the layer, depths and law: the import's (DM.osim's pair)
+    EXPECT_EQ(d.pf_contact.layer_thickness, 0.010);      // JAM lumped h: button 5 mm + femoral component 5 mm
+    EXPECT_EQ(d.pf_contact.max_proximity, 0.020);        // DM.osim pf_contact max_proximity
+    EXPECT_FALSE(d.pf_contact.nonlinear);                // elastic_foundation_formulation linear
     return d;
-}
-
-// A flat square plate z = 0 of half-width `half` (m), n x n cells, normal +z.
-TriangleMesh plate(double half, int n) {
-    TriangleMesh m;
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) m.vertices.push_back(Vec3(-half + 2 * half * i / n, -half + 2 * half * j / n, 0));
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, e = c + 1;
-            m.triangles.push_back({a, b, e});
-            m.triangles.push_back({a, e, c});
-        }
-    m.source = "test:plate";
-    return m;
 }
 
 TEST(DmPfMeshContact, TheMappingFileGivesDmOsimsLayer) {
@@ -106,7 +93,7 @@ TEST(DmPfMeshContact, DmButtonMeshOnAPlateMatchesTheSphereFoundationClosedForm) 
     EXPECT_NEAR(K, 0.54 * 46.3e6 / (1.46 * 0.08), 1e-6 * K);  // (1 - nu) E / ((1 + nu)(1 - 2 nu))
     EXPECT_EQ(h, 0.010);
 
-    const MeshScene button(g.button_M), flat(plate(0.015, 150));  // plate cells 0.2 mm
+    const MeshScene button(g.button_M), flat(test::flatGrid(0.015, 150));  // plate cells 0.2 mm
     MeshOverlapWorkspace ws;
     EfContactResult r;
     // Button frame M turned so that its cap axis points to -z, the apex `depth` below the plate's surface.
