@@ -18,6 +18,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (no NDEBUG: see ab
 
 option(TROCHLEA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TROCHLEA_BUILD_BENCH "Build the Google Benchmark programs" OFF)
+include(cmake/Precompile.cmake)
 
 find_package(Simbody 3.7 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

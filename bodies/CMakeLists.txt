@@ -2,6 +2,7 @@
 file(GLOB BODIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(BODIES_SOURCES)
   add_library(trochlea_bodies ${BODIES_SOURCES})
+  trochlea_precompile_like(trochlea_bodies trochlea_engine)
   target_link_libraries(trochlea_bodies PUBLIC trochlea_engine PRIVATE assimp::assimp)
 else()
   add_library(trochlea_bodies INTERFACE)

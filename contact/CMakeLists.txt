@@ -2,6 +2,7 @@
 file(GLOB CONTACT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(CONTACT_SOURCES)
   add_library(trochlea_contact ${CONTACT_SOURCES})
+  trochlea_precompile_like(trochlea_contact trochlea_engine)
   target_link_libraries(trochlea_contact PUBLIC trochlea_bodies embree)
 else()
   add_library(trochlea_contact INTERFACE)

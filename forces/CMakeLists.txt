@@ -2,6 +2,7 @@
 file(GLOB FORCES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(FORCES_SOURCES)
   add_library(trochlea_forces ${FORCES_SOURCES})
+  trochlea_precompile_like(trochlea_forces trochlea_engine)
   target_link_libraries(trochlea_forces PUBLIC trochlea_bodies)
 else()
   add_library(trochlea_forces INTERFACE)

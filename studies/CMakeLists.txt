@@ -2,6 +2,7 @@
 file(GLOB STUDIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(STUDIES_SOURCES)
   add_library(trochlea_studies ${STUDIES_SOURCES})
+  trochlea_precompile_like(trochlea_studies trochlea_engine)
   target_link_libraries(trochlea_studies PUBLIC trochlea_knee TBB::tbb)
 else()
   add_library(trochlea_studies INTERFACE)
