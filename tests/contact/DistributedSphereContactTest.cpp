@@ -112,7 +112,9 @@ TEST(OverlapIntegral, ContinuousThroughNearTies) {
         for (double e = 1e-2; e > 1e-14; e *= 0.5) {
             const double v = positivePowerIntegral(1, 1.0, 1.0 + e, 0.2, p);
             const double step = prev - v;
-            if (!std::isnan(prevStep)) EXPECT_NEAR(step, prevStep / 2, 0.02 * prevStep + 1e-14) << "tie gap " << e;
+            if (!std::isnan(prevStep)) {
+                EXPECT_NEAR(step, prevStep / 2, 0.02 * prevStep + 1e-14) << "tie gap " << e;
+            }
             prevStep = step;
             prev = v;
         }

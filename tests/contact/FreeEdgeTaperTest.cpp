@@ -150,8 +150,12 @@ TEST(FreeEdgeTaper, FlatIndenterSlidingOffTheEdgeHasAContinuousForce) {
         // The closed form everywhere: P A while every ray hits w = 1 triangles (s < 14.33 mm), the tapered sum
         // across the last ring, 0 once every ray has left (s > 24.67 mm).
         EXPECT_NEAR(f0, c.expectedLoad(s), 1e-10 * PA) << "s = " << s;
-        if (s < 0.0143) EXPECT_NEAR(f0, PA, 1e-10 * PA) << "s = " << s;
-        if (s > 0.0247) EXPECT_EQ(f0, 0.0) << "s = " << s;
+        if (s < 0.0143) {
+            EXPECT_NEAR(f0, PA, 1e-10 * PA) << "s = " << s;
+        }
+        if (s > 0.0247) {
+            EXPECT_EQ(f0, 0.0) << "s = " << s;
+        }
     }
     EXPECT_LE(worst, allowed);
     // Where a column of ray centres crosses the free edge (x_i + s = 20 mm): no step with the taper; without it
@@ -235,7 +239,9 @@ TEST(FreeEdgeTaper, ConvergesToTheUntaperedLoadAsTheTargetIsRefined) {
         EXPECT_NEAR(untapered.total.load_N, P * Aov, 1e-10 * P * Aov) << "e " << e;
         const double lost = untapered.total.load_N - tapered.total.load_N;
         EXPECT_NEAR(lost, P * L * e / 2, 1e-9 * P * Aov) << "e " << e;
-        if (lastLost > 0) EXPECT_NEAR(lost / lastLost, 0.5, 1e-6) << "e " << e;
+        if (lastLost > 0) {
+            EXPECT_NEAR(lost / lastLost, 0.5, 1e-6) << "e " << e;
+        }
         lastLost = lost;
     }
 }

@@ -65,7 +65,9 @@ TEST(ModelFileBundleWrap, WrapCylinderInSi) {
     EXPECT_DOUBLE_EQ(mcl->wrap_cylinder->centre_B[1], -0.025);
     EXPECT_DOUBLE_EQ(mcl->wrap_cylinder->axis_B[0], 1.0);  // normalised
     for (const auto& b : m.bundles)
-        if (b.name != "MCL_central") EXPECT_FALSE(b.wrap_cylinder.has_value()) << b.name;
+        if (b.name != "MCL_central") {
+            EXPECT_FALSE(b.wrap_cylinder.has_value()) << b.name;
+        }
 }
 
 TEST(ModelFileBundleWrap, Misuse) {

@@ -92,7 +92,9 @@ TEST(OsimSmallModel, ImportsEachSupportedElement) {
     EXPECT_NEAR(row1.adduction, 0.05, 1e-12);
     EXPECT_NEAR(row1.p_FT[1], -0.01, 1e-12);
     for (const auto& r : m.tibia_path.rows)
-        if (std::abs(r.flexion - 1.0) < 1e-9) EXPECT_NEAR(r.p_FT[0], -0.005, 1e-12);  // a spline knot
+        if (std::abs(r.flexion - 1.0) < 1e-9) {
+            EXPECT_NEAR(r.p_FT[0], -0.005, 1e-12);  // a spline knot
+        }
 
     ASSERT_TRUE(m.landmarksOf(BodyId::Patella).count("medial_edge"));
     EXPECT_NEAR(m.landmarksOf(BodyId::Patella).at("medial_edge")[2], -0.018, 1e-9);

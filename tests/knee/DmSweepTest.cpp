@@ -39,7 +39,9 @@ TEST(DmSweep, ConvergesFrom0To90WithPatellarFlexionRising) {
         EXPECT_LE(resF[i], 1e-6) << "row " << i;
         EXPECT_GT(force[i], 0.0) << "row " << i;  // the quadriceps presses the patella on the femur
         EXPECT_TRUE(std::isfinite(boi[i])) << "row " << i;
-        if (i > 0) EXPECT_GT(patFlex[i], patFlex[i - 1]) << "row " << i;
+        if (i > 0) {
+            EXPECT_GT(patFlex[i], patFlex[i - 1]) << "row " << i;
+        }
     }
 }
 

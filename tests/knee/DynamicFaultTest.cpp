@@ -56,9 +56,11 @@ void expectFiniteWhereNormalIs(const ActivityResult& faulting, const ActivityRes
         for (const auto& row : normal.table.rows()) finiteInNormal = finiteInNormal && std::isfinite(row[c]);
         if (!finiteInNormal) continue;
         const std::string& name = normal.table.columns()[c];
-        for (std::size_t i = 0; i < faulting.table.rows().size(); ++i)
-            if (!undefinedCop(name, i))
+        for (std::size_t i = 0; i < faulting.table.rows().size(); ++i) {
+            if (!undefinedCop(name, i)) {
                 EXPECT_TRUE(std::isfinite(faulting.table.rows()[i][c])) << name << " in row " << i << " of the faulting run";
+            }
+        }
     }
 }
 

@@ -141,7 +141,9 @@ TEST(Squat, FeedforwardSplineMatchesTheStaticCommandAtEveryDegree) {
         if (e > worst_N) at_deg = deg;
         worst_N = std::max(worst_N, e);
         if (deg > 10) worst_rel_beyond10 = std::max(worst_rel_beyond10, e / fine.command_N[i]);
-        if (i > 0) EXPECT_GT(fine.command_N[i], fine.command_N[i - 1]) << deg << " deg";
+        if (i > 0) {
+            EXPECT_GT(fine.command_N[i], fine.command_N[i - 1]) << deg << " deg";
+        }
     }
     const double kp = squat.settings().kp_N_per_rad;
     std::printf("feedforward on %.0f deg + spline vs every degree: worst %.2f N at %.0f deg (%.4f deg at Kp), "

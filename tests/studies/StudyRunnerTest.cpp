@@ -226,7 +226,9 @@ TEST(StudyRunner, DynamicActivityStudyOnTheSampleTimes) {
     const StudyRunReport r2 = run(s, b, 2);
     ASSERT_EQ(r2.completed, 3);
     for (const auto& e : fs::recursive_directory_iterator(a))
-        if (e.is_regular_file()) EXPECT_EQ(slurp(e.path()), slurp(fs::path(b) / fs::relative(e.path(), a)));
+        if (e.is_regular_file()) {
+            EXPECT_EQ(slurp(e.path()), slurp(fs::path(b) / fs::relative(e.path(), a)));
+        }
     const CsvTable curves = readCsvTable(a + "/curves_pf_contact_total_N.csv");
     const auto t = curves.column("time_s");
     ASSERT_EQ(t.size(), 11u);
