@@ -13,7 +13,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # Debian's Simbody 3.7 is built without NDEBUG and some of its inline State classes have debug-only members:
 # code that includes Simbody must not define NDEBUG either, or it sees another layout (ODR violation: a segfault
 # in ListOfDependents::notePrerequisiteChange once a cache entry has dependents, e.g. with Force::Gravity).
-# So Release here means -O2 without -DNDEBUG, for every target.
+# So Release here means -O2 without -DNDEBUG, for every target (the contact library adds -O3: contact/CMakeLists.txt).
 set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags (no NDEBUG: see above)" FORCE)
 
 option(TROCHLEA_BUILD_TESTS "Build the GoogleTest suite" ON)
