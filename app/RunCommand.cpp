@@ -84,6 +84,7 @@ void applyRunOptions(ModelDescription& desc, const std::string& activity, const 
             throw InputError(buf);
         }
         desc.activity.accuracy = accuracy;
+        desc.activity.accuracy_given = true;
     }
 }
 
@@ -120,7 +121,7 @@ int runCommand(const std::vector<std::string>& args) {
         "activity.integrator, else the activity's own; knee/DynamicRun.h compares them)")(
         "accuracy", po::value<double>(&accuracy),
         "dynamic activities: the integrator's relative accuracy, in [1e-8, 0.1] (default: the model's "
-        "activity.accuracy, else 1e-3)")(
+        "activity.accuracy, else 3e-4 for bdf2 and cpodes, 1e-3 for the others)")(
         "out", po::value<std::string>(&out), "output directory (created if needed)")(
         "model", po::value<std::string>(&model), "model file (positional)");
     po::positional_options_description pos;

@@ -360,6 +360,7 @@ struct ActivitySettings {
     std::string integrator = "semi-explicit-euler2";  // dynamic activities: semi-explicit-euler2, bdf2, cpodes, rk-merson
     bool integrator_given = false;       // set by the file: else the seated extension uses its own default (bdf2)
     double accuracy = 1e-3;              // dynamic activities: the integrator's relative accuracy
+    bool accuracy_given = false;         // set by the file: else activities on bdf2 use 3e-4 (knee/DynamicRun.h)
     SquatRig squat;                      // the squat's rig and controller
 };
 

@@ -224,7 +224,10 @@ void parseActivity(YamlMap activity, ModelDescription& model) {
         a.integrator = v->choice({"semi-explicit-euler2", "bdf2", "cpodes", "rk-merson"});
         a.integrator_given = true;
     }
-    a.accuracy = activity.number("accuracy", "", NumberRange::inRange(1e-8, 0.1), a.accuracy);
+    if (activity.find("accuracy")) {
+        a.accuracy = activity.number("accuracy", "", NumberRange::inRange(1e-8, 0.1), a.accuracy);
+        a.accuracy_given = true;
+    }
     if (auto sq = activity.optionalMap("squat")) {
         SquatRig& r = a.squat;
         const double g = SquatRig::kStandardGravity;

@@ -319,8 +319,10 @@ std::string summarizeModel(const ModelDescription& m) {
         out << " in steps of " << degOf(s.flexion_step) << ", tibia " << (a.tibia_free ? "free" : "prescribed");
     else
         out << " at " << num(toDeg(a.speed)) << " deg/s, sampled every " << num(a.sample_interval) << " s, "
-            << (a.integrator_given || a.type != "seated-extension" ? a.integrator : std::string("bdf2"))
-            << " at accuracy " << num(a.accuracy);
+            << (a.integrator_given || (a.type != "seated-extension" && a.type != "squat") ? a.integrator
+                                                                                          : std::string("bdf2"))
+            << " at accuracy "
+            << (a.accuracy_given ? num(a.accuracy) : std::string("its default (3e-4 for bdf2 and cpodes, else 1e-3)"));
     out << "\n";
     importNotes(out, m.import_notes);
     return out.str();

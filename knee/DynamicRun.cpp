@@ -1,15 +1,20 @@
 #include "knee/DynamicRun.h"
 
+#include "engine/BdfStepper.h"
 #include "engine/Units.h"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <cstdio>
+#include <stdexcept>
 
 namespace trochlea {
 
 namespace {
+
+// BdfStepper's relax_time_s for the patella's velocities (knee/DynamicRun.h: accuracy, measured).
+constexpr double kPatellaVelocityRelaxTime_s = 0.01;
 
 std::string at(double t, double flexion_deg) {
     char buf[96];
@@ -82,6 +87,10 @@ bool finiteState(const SimTK::State& s) {
 
 }  // namespace
 
+double defaultAccuracy(const std::string& integrator) {
+    return integrator == "bdf2" || integrator == "cpodes" ? 3e-4 : 1e-3;
+}
+
 std::vector<double> sampleTimes(const DynamicRunSettings& s) {
     const int samples = static_cast<int>(std::floor(s.duration_s / s.sample_interval_s + 1e-9));
     std::vector<double> t;
@@ -89,46 +98,140 @@ std::vector<double> sampleTimes(const DynamicRunSettings& s) {
     return t;
 }
 
+namespace {
+
+// How a run advances: BdfStepper (bdf2 and cpodes, when no constraint is enabled), else Simbody's integrator
+// behind a TimeStepper. advance() goes toward t and returns false at t or when it stopped short: the caller checks
+// the time limit between calls. An integrator failure throws std::runtime_error, EndOfSimulation sets `ended`.
+class Stepping {
+public:
+    virtual ~Stepping() = default;
+    virtual void advance(double t) = 0;
+    virtual const SimTK::State& state() const = 0;
+    virtual std::string work() const = 0;  // the integrator's counts, one line
+    bool ended = false;
+    std::string end_reason;  // why, when ended
+};
+
+class BdfStepping : public Stepping {
+public:
+    BdfStepping(const KneeModel& knee, const SimTK::State& start, const BdfOptions& o)
+        : bdf_(knee.system(), start, o), order_(o.order_limit), relax_(o.stiff_velocities.relax_time_s) {}
+    void advance(double t) override {
+        if (bdf_.advanceTo(t) == BdfStepper::Status::Failed) throw std::runtime_error(bdf_.failure());
+    }
+    const SimTK::State& state() const override { return bdf_.state(); }
+    std::string work() const override {
+        int relaxed = 0;
+        double wmin = SimTK::Infinity, wmax = 0;
+        for (const BdfStepper::StiffCoordinate& c : bdf_.stiffCoordinates()) {
+            if (!c.relaxed) continue;
+            ++relaxed;
+            wmin = std::min(wmin, c.omega);
+            wmax = std::max(wmax, c.omega);
+        }
+        char stiff[200];
+        if (relaxed > 0)
+            std::snprintf(stiff, sizeof stiff, "; velocity tolerance / %.3f s on %d of the patella's %d coordinates "
+                          "(omega %.0f-%.0f rad/s at the start)", relax_, relaxed,
+                          static_cast<int>(bdf_.stiffCoordinates().size()), wmin, wmax);
+        else
+            std::snprintf(stiff, sizeof stiff,
+                          "; uniform tolerances (no patellar coordinate stiffly held at the start)");
+        char buf[600];
+        std::snprintf(buf, sizeof buf, "integrator work: %d steps (%d attempted), %ld force evaluations, %d "
+                      "error-test failures, %d convergence-test failures, %d iterations (BDF order <= %d through "
+                      "BdfStepper%s)",
+                      bdf_.stepsTaken(), bdf_.stepsAttempted(), bdf_.forceEvaluations(), bdf_.errorTestFailures(),
+                      bdf_.convergenceFailures(), bdf_.newtonIterations(), order_, stiff);
+        return buf;
+    }
+
+private:
+    BdfStepper bdf_;
+    int order_;
+    double relax_;
+};
+
+class SimbodyStepping : public Stepping {
+public:
+    SimbodyStepping(const KneeModel& knee, const SimTK::State& start, const DynamicRunSettings& settings) {
+        if (settings.integrator == "cpodes" || settings.integrator == "bdf2") {
+            auto bdf =
+                std::make_unique<SimTK::CPodesIntegrator>(knee.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+            if (settings.integrator == "bdf2") bdf->setOrderLimit(2);  // A-stable orders only (see the header)
+            integ_ = std::move(bdf);
+        } else if (settings.integrator == "rk-merson")
+            integ_ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(knee.system());
+        else
+            integ_ = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(knee.system());
+        integ_->setAccuracy(settings.accuracy);
+        integ_->setConstraintTolerance(1e-6);
+        integ_->setReturnEveryInternalStep(false);
+        // Back to us every so many internal steps (ReachedStepLimit, passed on by the TimeStepper when it reports
+        // all significant states), so that the time limit is also checked inside a sample interval: a run whose
+        // steps have become tiny stops at its limit instead of grinding on within one interval. The steps
+        // themselves are unchanged.
+        integ_->setInternalStepLimit(200);
+        ts_ = std::make_unique<SimTK::TimeStepper>(knee.system(), *integ_);
+        ts_->setReportAllSignificantStates(true);
+        ts_->initialize(start);
+    }
+    void advance(double t) override {
+        const SimTK::Integrator::SuccessfulStepStatus st = ts_->stepTo(t);
+        if (st == SimTK::Integrator::EndOfSimulation) {
+            ended = true;
+            end_reason = integ_->getTerminationReasonString(integ_->getTerminationReason());
+        }
+    }
+    const SimTK::State& state() const override { return ts_->getState(); }
+    std::string work() const override {
+        const SimTK::Integrator& i = *integ_;
+        char buf[400];
+        std::snprintf(buf, sizeof buf, "integrator work: %d steps (%d attempted), %d force evaluations, %d "
+                      "error-test failures, %d convergence-test failures, %d iterations, %d projections",
+                      i.getNumStepsTaken(), i.getNumStepsAttempted(), i.getNumRealizations(),
+                      i.getNumErrorTestFailures(), i.getNumConvergenceTestFailures(), i.getNumIterations(),
+                      i.getNumProjections());
+        return buf;
+    }
+private:
+    std::unique_ptr<SimTK::Integrator> integ_;
+    std::unique_ptr<SimTK::TimeStepper> ts_;
+};
+
+std::unique_ptr<Stepping> makeStepping(const KneeModel& knee, const SimTK::State& start,
+                                       const DynamicRunSettings& settings) {
+    const bool bdf = settings.integrator == "cpodes" || settings.integrator == "bdf2";
+    SimTK::State probe = start;
+    knee.system().realize(probe, SimTK::Stage::Velocity);
+    const bool constrained = probe.getNQErr() > 0 || probe.getNUErr() > 0 || probe.getNUDotErr() > 0;
+    if (!bdf || constrained) return std::make_unique<SimbodyStepping>(knee, start, settings);
+    BdfOptions o;
+    o.accuracy = settings.accuracy;
+    o.order_limit = settings.integrator == "bdf2" ? 2 : 5;
+    // The patella's six velocities (header): stiffly held by its contact and tendon, light.
+    const SimTK::MobilizedBody& patella = knee.matter().getMobilizedBody(knee.patellaIndex());
+    o.stiff_velocities.first_u = patella.getFirstUIndex(probe);
+    o.stiff_velocities.count = patella.getNumU(probe);
+    o.stiff_velocities.relax_time_s = kPatellaVelocityRelaxTime_s;
+    return std::make_unique<BdfStepping>(knee, start, o);
+}
+
+}  // namespace
+
 void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const DynamicRunSettings& settings,
                         const EquilibriumReport& startReport, ActivityResult& result) {
     SimTK::State start = knee.state();
     start.setTime(0);
-    std::unique_ptr<SimTK::Integrator> owned;
-    if (settings.integrator == "cpodes" || settings.integrator == "bdf2") {
-        auto bdf = std::make_unique<SimTK::CPodesIntegrator>(knee.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
-        if (settings.integrator == "bdf2") bdf->setOrderLimit(2);  // A-stable orders only (see the header)
-        owned = std::move(bdf);
-    }
-    else if (settings.integrator == "rk-merson")
-        owned = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(knee.system());
-    else
-        owned = std::make_unique<SimTK::SemiExplicitEuler2Integrator>(knee.system());
-    SimTK::Integrator& integ = *owned;
-    integ.setAccuracy(settings.accuracy);
-    integ.setConstraintTolerance(1e-6);
-    integ.setReturnEveryInternalStep(false);
-    // Back to us every so many internal steps (ReachedStepLimit, passed on by the TimeStepper when it reports all
-    // significant states), so that the time limit is also checked inside a sample interval: a run whose steps have
-    // become tiny stops at its limit instead of grinding on within one interval. The steps themselves are unchanged.
-    integ.setInternalStepLimit(200);
-    SimTK::TimeStepper ts(knee.system(), integ);
-    ts.setReportAllSignificantStates(true);
-    ts.initialize(start);
-    knee.setState(ts.getState());
+    const std::unique_ptr<Stepping> stepping = makeStepping(knee, start, settings);
+    knee.setState(stepping->state());
 
     struct Stats {  // the integrator's work, written into the table's header when the run ends
-        const SimTK::Integrator& i;
+        const Stepping& s;
         CsvTable& table;
-        ~Stats() {
-            char buf[400];
-            std::snprintf(buf, sizeof buf, "integrator work: %d steps (%d attempted), %d force evaluations, %d "
-                          "error-test failures, %d convergence-test failures, %d iterations, %d projections",
-                          i.getNumStepsTaken(), i.getNumStepsAttempted(), i.getNumRealizations(),
-                          i.getNumErrorTestFailures(), i.getNumConvergenceTestFailures(), i.getNumIterations(),
-                          i.getNumProjections());
-            table.addComment(buf);
-        }
-    } stats{integ, result.table};
+        ~Stats() { table.addComment(s.work()); }
+    } stats{*stepping, result.table};
     const int samples = static_cast<int>(std::floor(settings.duration_s / settings.sample_interval_s + 1e-9));
     EquilibriumReport none;  // the eq_* columns: the start's in row 0, not applicable (NaN) after
     none.iterations = -1;
@@ -136,27 +239,28 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
         const double t = k * settings.sample_interval_s;
         if (k > 0) {
             try {
-                while (ts.getTime() < t - 1e-9) {
+                while (stepping->state().getTime() < t - 1e-9) {
                     if (settings.time_limit_passed && settings.time_limit_passed()) {
-                        knee.setState(ts.getState());
+                        knee.setState(stepping->state());
                         result.ok = false;
-                        result.failure = "time limit reached " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion));
+                        result.failure = "time limit reached " + at(stepping->state().getTime(),
+                                                                    units::toDeg(knee.tibiaPose().flexion));
                         result.failure_state = poseLine(knee);
                         return;
                     }
-                    const SimTK::Integrator::SuccessfulStepStatus st = ts.stepTo(t);
-                    if (st == SimTK::Integrator::EndOfSimulation) {
-                        knee.setState(ts.getState());
+                    stepping->advance(t);
+                    if (stepping->ended) {
+                        knee.setState(stepping->state());
                         result.ok = false;
                         result.failure = "the integrator stopped " +
-                                         at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) + " (" +
-                                         integ.getTerminationReasonString(integ.getTerminationReason()) + ")";
+                                         at(stepping->state().getTime(), units::toDeg(knee.tibiaPose().flexion)) +
+                                         " (" + stepping->end_reason + ")";
                         result.failure_state = poseLine(knee);
                         return;
                     }
                 }
             } catch (const std::exception& e) {
-                knee.setState(ts.getState());
+                knee.setState(stepping->state());
                 result.ok = false;
                 std::string what;  // one line: Simbody's messages span several
                 for (const char c : std::string(e.what())) {
@@ -166,12 +270,12 @@ void integrateAndRecord(KneeModel& knee, const KneeRecorder& recorder, const Dyn
                         what += c;
                 }
                 if (what.size() > 200) what = what.substr(0, 200) + "...";
-                result.failure = "the integrator failed " + at(ts.getTime(), units::toDeg(knee.tibiaPose().flexion)) +
-                                 ": " + what;
+                result.failure = "the integrator failed " +
+                                 at(stepping->state().getTime(), units::toDeg(knee.tibiaPose().flexion)) + ": " + what;
                 result.failure_state = poseLine(knee);
                 return;
             }
-            knee.setState(ts.getState());
+            knee.setState(stepping->state());
         }
         if (!finiteState(knee.state())) {
             result.ok = false;

@@ -13,24 +13,41 @@
 // - bdf2: CPodes BDF with Newton iterations (implicit, so the patella's stiff mode does not limit the step), its
 //   order limited to 2. BDF orders 3-5 are not A-stable: the lightly damped contact modes (eigenvalues near the
 //   imaginary axis) lie in their unstable regions, and full-order CPodes had to keep steps near 0.1 ms (116,200
-//   force evaluations for the seated extension at 1e-3, 147,500 at 1e-2). Orders 1-2 are A-stable. Seated
-//   extension, built-in knee, accuracy 1e-3: 4700 steps, 11,500 force evaluations (1e-2: 720 steps, 5000); PF
-//   force within 0.31 N (0.2 % of its 157 N peak), flexion within 0.009 deg and patellar tilt within 0.04 deg of
-//   full-order CPodes at 1e-5 (SemiExplicitEuler2 at 1e-3: 0.59 N, 0.0005 deg, 0.006 deg). The seated
-//   extension's default. DM knee, accuracy 1e-3: 5,300 steps and 11,400 force evaluations. (It once took
-//   14,700 and 30,800, and SemiExplicitEuler2 about the same, which was blamed on the faceted contact; two thirds
-//   of those steps fell in 0.25-2.25 s, where the seated-extension controller's rate feedback on the tibia fed a
-//   33 Hz oscillation: knee/SeatedExtension.h.)
+//   force evaluations for the seated extension at 1e-3, 147,500 at 1e-2). Orders 1-2 are A-stable. The default of
+//   the seated extension and the squat.
 // - cpodes: the same BDF at its full order (5); rk-merson: explicit 4th/5th order.
-// Accuracy of the seated extension's default (bdf2 at 1e-3), against bdf2 at 3e-5 (largest / 95th percentile of the
-// differences over the 751 samples; measured 2026-12-14 with `trochlea run ... --accuracy A`):
-//   built-in: PF force 0.29 / 0.12 N, patellar tilt 0.014 / 0.011 deg, flexion 0.008 / 0.005 deg (3892 steps,
-//     1.28 s user); at 3e-3 PF 3.0 / 1.7 N (1577 steps, 1.07 s); at 1e-2 PF 6.6 / 3.6 N, flexion 0.29 deg (799
-//     steps, 0.97 s).
-//   DM: PF force 4.5 / 0.19 N (the largest where the PF contact regions join, a jump whose time shifts by one
-//     step), tilt 0.13 / 0.095 deg, flexion 0.007 / 0.002 deg (5388 steps, 5.4 s); at 1e-2 PF 13 / 0.97 N,
-//     quadriceps 9.6 / 1.1 N, tilt 0.21 / 0.12 deg (1599 steps, 3.6 s).
-//   1e-3 stays the default: 3e-3 already makes the built-in knee's PF error ten times larger.
+// bdf2 and cpodes run through engine/BdfStepper.h when no constraint is enabled (the seated extension, the squat),
+// else through Simbody's CPodesIntegrator and TimeStepper (passive flexion prescribes the tibia's flexion by a
+// constraint). BdfStepper differs from CPodesIntegrator in three ways, each measured on the seated extension
+// (2026-12-20; differences against bdf2 at accuracy 3e-5 with CPodesIntegrator's settings, largest / 95th
+// percentile over the 751 samples):
+//   1. A sample costs the integrator no force evaluation (CPodesIntegrator: two). Same steps and bits: DM 5,318
+//      steps, 11,341 -> 9,840 force evaluations, results.csv identical.
+//   2. Newton's convergence coefficient 0.1 (SUNDIALS' default) instead of CPodesIntegrator's 0.01: DM 8,947
+//      evaluations instead of 9,840, the differences unchanged (PF force 5.9 / 0.19 N against 5.1 / 0.19 N).
+//   3. The patella's six velocities get an absolute tolerance of (position tolerance) / 10 ms instead of the
+//      position tolerance itself (BdfOptions::stiff_velocities), each only where the start pose holds it stiffly
+//      (omega > 100 rad/s; DM 181-1718, built-in 669-6330 rad/s). With uniform tolerances the patella's angular
+//      velocities set nearly every step (CPodes' local error estimates over DM's run: u6-u8, the patella's
+//      rotation rates, were the largest component at 4,998 of the first 5,000 steps), though a velocity error there
+//      only rocks the 35 g patella about where its contact holds it, by e / omega, and does not accumulate. The
+//      tibia keeps the uniform tolerance: its flexion is not held (omega^2 < 0), and relaxing its five held
+//      coordinates as well made DM's TF force differences 55 / 2.5 N.
+//   With all three, accuracy 1e-3 gives larger differences than CPodesIntegrator's 1e-3 (DM: PF force 3.0 / 0.42 N
+//   against 5.1 / 0.19 N; built-in 1.2 / 0.55 N against 0.27 / 0.11 N), so activities on bdf2 and cpodes default
+//   to 3e-4 (defaultAccuracy), where they match or beat it at a third of the evaluations:
+//     DM seated extension:       2,222 steps, 3,562 evaluations (CPodesIntegrator at 1e-3: 5,318 and 11,341).
+//       PF force 3.7 / 0.29 N (was 5.1 / 0.19) of 36-103 N; tilt 0.18 / 0.11 deg (0.13 / 0.09); shift 0.030 /
+//       0.022 mm (0.027 / 0.020); flexion 0.013 / 0.010 deg (0.007 / 0.003); quadriceps 2.6 / 0.23 N (2.6 /
+//       0.10); TF force 0.41 / 0.24 N (0.23 / 0.10) of 84-180 N.
+//     built-in seated extension: 1,891 steps, 3,480 evaluations (3,950 and about 10,600). PF force 0.25 / 0.14 N
+//       (0.27 / 0.11) of a 157 N peak; tilt 0.018 / 0.014 deg (0.020 / 0.015); flexion 0.006 / 0.005 deg (0.008 /
+//       0.005); TF force 0.18 / 0.11 N (0.26 / 0.13).
+//     built-in squat 0 -> 90 -> 0 (reference bdf2 at 3e-5): 2,089 steps, 3,889 evaluations (2,522 and 7,012). PF
+//       force 1.3 / 0.70 N (4.0 / 1.4); TF force 1.3 / 0.47 N (2.4 / 2.0); flexion 0.004 / 0.002 deg (0.012 /
+//       0.003).
+//   For comparison, uniform tolerances at 1e-2 (CPodesIntegrator): DM 1,599 steps with PF 13 / 0.97 N and
+//   quadriceps 9.6 / 1.1 N; at 3e-3 the built-in knee's PF differences were 3.0 / 1.7 N.
 // Constraint tolerance 1e-6.
 #pragma once
 
@@ -61,6 +78,10 @@ struct DynamicRunSettings {
 
 // The sample times of a run (s): 0, interval, ... up to duration.
 std::vector<double> sampleTimes(const DynamicRunSettings& settings);
+
+// The accuracy an activity without a given one runs its integrator at: 3e-4 for bdf2 and cpodes (BdfStepper's
+// relaxed patellar velocities; at 3e-4 its differences match CPodesIntegrator's at 1e-3, above), 1e-3 for the others.
+double defaultAccuracy(const std::string& integrator);
 
 // Integrates from the knee's working state (time reset to 0) to duration_s, appending one row per sample to
 // result.table (which must come from recorder.makeTable; row 0 carries startReport's eq_* values). Stops with result.ok = false and a one-line reason

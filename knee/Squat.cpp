@@ -284,7 +284,7 @@ Squat::Squat(const ModelDescription& m, const SquatSettings& s) : squat_(s) {
     settings_.sample_interval_s = m.activity.sample_interval;
     settings_.stop_on_lift_off = m.activity.stop_on_lift_off;
     settings_.integrator = m.activity.integrator_given ? m.activity.integrator : Squat::kDefaultIntegrator;
-    settings_.accuracy = m.activity.accuracy;
+    settings_.accuracy = m.activity.accuracy_given ? m.activity.accuracy : defaultAccuracy(settings_.integrator);
     settings_.target_flexion = [p = profile_](double t) { return p.flexion(t); };
 }
 

@@ -76,6 +76,9 @@ public:
     // at 1e-5 (48,471 steps), PF within 3.1 N of its 5.86 kN peak, TF 2.9 N, flexion 0.007 deg; at 3e-3, 13 N for 6 %
     // less time, so 1e-3 stays. Tracking 0.158 deg (before 0.416: the old table stopped at 58 deg and was
     // extrapolated). SemiExplicitEuler2 took 108,046 steps / 254,724 evaluations and 35.8 s before.
+    // Since 2026-12-20 bdf2 runs through BdfStepper at 3e-4 (DynamicRun.h): 2,089 steps / 3,889 evaluations
+    // against CPodesIntegrator's 2,522 / 7,012 at 1e-3, with smaller differences from bdf2 at 3e-5 (PF 1.3 / 0.70 N
+    // largest / 95th percentile against 4.0 / 1.4 N, TF 1.3 / 0.47 N against 2.4 / 2.0 N).
     static constexpr const char* kDefaultIntegrator = "bdf2";
 
 private:

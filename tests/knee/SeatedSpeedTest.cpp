@@ -1,5 +1,5 @@
 // What the seated extension's speed rests on, on the built-in knee: the bdf2 integrator (CPodes BDF, order <= 2)
-// against full-order CPodes at a 100 times tighter accuracy over a short cycle, and the static quadriceps-force
+// against full-order CPodes at a 30 times tighter accuracy over a short cycle, and the static quadriceps-force
 // table, now solved by continuation upward from the turning point, against the same table solved downward.
 #include "KneeTestModels.h"
 
@@ -26,17 +26,20 @@ ModelDescription shortCycle(const std::string& integrator, double accuracy) {
     d.sweep.flexion_to = units::deg(65);
     d.activity.integrator = integrator;
     d.activity.integrator_given = true;
-    d.activity.accuracy = accuracy;
+    if (accuracy > 0) {  // else the activity's default
+        d.activity.accuracy = accuracy;
+        d.activity.accuracy_given = true;
+    }
     d.activity.stop_on_lift_off = false;
     return d;
 }
 
 // 80 -> 65 -> 80 deg at 20 deg/s (2 s): the default integrator at its default accuracy follows the reference's
-// flexion, patellofemoral force and patellar tilt sample by sample (on the whole cycle 80 -> 10 -> 80 deg the
-// differences were 0.009 deg, 0.31 N of a 157 N peak and 0.04 deg).
+// flexion, patellofemoral force and patellar tilt sample by sample (the whole cycle's differences against bdf2 at
+// 3e-5 are in knee/DynamicRun.h).
 TEST(SeatedExtensionIntegrator, Bdf2AgreesWithFullOrderCpodesAtTighterAccuracy) {
     ASSERT_STREQ(SeatedExtension::kDefaultIntegrator, "bdf2");
-    const ModelDescription fast = shortCycle("bdf2", 1e-3), ref = shortCycle("cpodes", 1e-5);
+    const ModelDescription fast = shortCycle("bdf2", 0), ref = shortCycle("cpodes", 1e-5);
     KneeModel k1(fast), k2(ref);
     SeatedExtension a1(fast), a2(ref);
     const ActivityResult r1 = a1.run(k1), r2 = a2.run(k2);
