@@ -71,7 +71,7 @@ public:
 BdfStepper::BdfStepper(const SimTK::System& system, const SimTK::State& start, const BdfOptions& options)
     : system_(system), options_(options), state_(start) {
     system_.realize(state_, SimTK::Stage::Velocity);
-    if (state_.getNQErr() > 0 || state_.getNUErr() > 0 || state_.getNUDotErr() > 0)
+    if (constrained(state_))
         throw std::invalid_argument("BdfStepper: the system has enabled constraints, which it does not project");
     rhs_ = std::make_unique<Rhs>(system_, state_);
     cpodes_ =
@@ -133,6 +133,10 @@ void BdfStepper::setUpTolerances() {
 }
 
 BdfStepper::~BdfStepper() = default;
+
+bool BdfStepper::constrained(const SimTK::State& state) {
+    return state.getNQErr() > 0 || state.getNUErr() > 0 || state.getNUDotErr() > 0;
+}
 
 BdfStepper::Status BdfStepper::advanceTo(double t) {
     if (!failure_.empty()) return Status::Failed;

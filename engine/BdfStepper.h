@@ -48,6 +48,10 @@ struct BdfOptions {
 
 class BdfStepper {
 public:
+    // Whether the system has enabled constraints at `state` (qerr, uerr or udoterr; realized to Instance at least),
+    // which this integration does not project: then it cannot start from there.
+    static bool constrained(const SimTK::State& state);
+
     // Starts from `start` (its time, y and discrete variables). Throws std::invalid_argument if the system has
     // enabled constraints (qerr, uerr or udoterr), which this integration does not project, or if a coordinate
     // named in options.stiff_velocities has qdot != u.

@@ -205,8 +205,7 @@ std::unique_ptr<Stepping> makeStepping(const KneeModel& knee, const SimTK::State
     const bool bdf = settings.integrator == "cpodes" || settings.integrator == "bdf2";
     SimTK::State probe = start;
     knee.system().realize(probe, SimTK::Stage::Velocity);
-    const bool constrained = probe.getNQErr() > 0 || probe.getNUErr() > 0 || probe.getNUDotErr() > 0;
-    if (!bdf || constrained) return std::make_unique<SimbodyStepping>(knee, start, settings);
+    if (!bdf || BdfStepper::constrained(probe)) return std::make_unique<SimbodyStepping>(knee, start, settings);
     BdfOptions o;
     o.accuracy = settings.accuracy;
     o.order_limit = settings.integrator == "bdf2" ? 2 : 5;
