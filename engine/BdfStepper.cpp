@@ -60,12 +60,20 @@ public:
         return 0;
     }
 
+    // CPodes' own messages are kept (the last one goes into a failure's report), not printed: advanceTo's step
+    // limit is CPodes' "mxstep" error by design.
+    void errorHandler(int, const char* module, const char* function, char* msg) const override {
+        lastSolverMessage =
+            std::string(module ? module : "") + " " + (function ? function : "") + ": " + (msg ? msg : "");
+    }
+
     const SimTK::System& system_;
     double relTol = 0;
     SimTK::Vector absTol;
     mutable SimTK::State work_;
     mutable long evaluations = 0;
     mutable std::string lastError;
+    mutable std::string lastSolverMessage;
 };
 
 BdfStepper::BdfStepper(const SimTK::System& system, const SimTK::State& start, const BdfOptions& options)
@@ -83,7 +91,7 @@ BdfStepper::BdfStepper(const SimTK::System& system, const SimTK::State& start, c
     setUpTolerances();
     if (cpodes_->init(*rhs_, state_.getTime(), y_, yp_, SimTK::CPodes::WeightFunction, options_.accuracy,
                       nullptr) != SimTK::CPodes::Success ||
-        cpodes_->setEwtFn() != SimTK::CPodes::Success)
+        cpodes_->setEwtFn() != SimTK::CPodes::Success || cpodes_->setErrHandlerFn() != SimTK::CPodes::Success)
         throw std::runtime_error("BdfStepper: CPodes init failed");
     cpodes_->lapackDense(y_.size());
     cpodes_->setNonlinConvCoef(options_.nonlinear_convergence);
@@ -160,6 +168,7 @@ BdfStepper::Status BdfStepper::advanceTo(double t) {
         }
     }
     failure_ = "CPodes step failed (code " + std::to_string(res) + ") at t = " + std::to_string(tcur) + " s";
+    if (!rhs_->lastSolverMessage.empty()) failure_ += " (" + rhs_->lastSolverMessage + ")";
     if (!rhs_->lastError.empty()) failure_ += "; last force evaluation error: " + rhs_->lastError;
     return Status::Failed;
 }

@@ -24,12 +24,12 @@ struct SpringBlock {
     double k, m = 2;
 
     explicit SpringBlock(double k_N_per_m) : k(k_N_per_m) {
-        held = SimTK::MobilizedBody::Slider(matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(0),
-                                                                                                     SimTK::Inertia(1))));
+        held = SimTK::MobilizedBody::Slider(
+            matter.Ground(), SimTK::Body::Rigid(SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(1))));
         const SimTK::Transform X_y(SimTK::Rotation(SimTK::Pi / 2, SimTK::ZAxis), SimTK::Vec3(0));
-        free = SimTK::MobilizedBody::Slider(matter.Ground(), X_y,
-                                            SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
-                                            X_y);
+        free = SimTK::MobilizedBody::Slider(
+            matter.Ground(), X_y, SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
+            X_y);
         SimTK::Force::MobilityLinearSpring(forces, held, SimTK::MobilizerQIndex(0), k, 0);
         system.realizeTopology();
     }
@@ -140,8 +140,11 @@ TEST(BdfStepper, AFailingForceStopsWithItsMessageAndTheLastGoodState) {
     b.system.realizeTopology();
     BdfStepper bdf(b.system, b.start(0.01, 0), BdfOptions());
     BdfStepper::Status st = BdfStepper::Status::Reached;
+    testing::internal::CaptureStderr();
     for (int k = 1; k <= 100 && st != BdfStepper::Status::Failed; ++k) st = bdf.advanceTo(0.01 * k);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");  // CPodes' messages go into failure(), not stderr
     ASSERT_EQ(st, BdfStepper::Status::Failed);
+    EXPECT_NE(bdf.failure().find("CPode"), std::string::npos) << bdf.failure();
     EXPECT_NE(bdf.failure().find("force model failed on purpose"), std::string::npos) << bdf.failure();
     EXPECT_LE(bdf.time(), 0.25 + 1e-12);
     EXPECT_GT(bdf.time(), 0.2);
