@@ -100,6 +100,7 @@ BdfStepper::BdfStepper(const SimTK::System& system, const SimTK::State& start, c
     // A step that would have to be shorter than this fails the run instead of creeping on (a force that fails
     // beyond some time would otherwise be approached by ever shorter successful steps, without end).
     cpodes_->setMinStep(options_.min_step_s);
+    rhs_->evaluations = 0;  // the integration's from here on (the start's derivative and the probe's were set-up)
 }
 
 void BdfStepper::setUpTolerances() {
@@ -137,7 +138,6 @@ void BdfStepper::setUpTolerances() {
         if (c.relaxed) rhs_->absTol[nq + i] = atol / sv.relax_time_s;
         stiff_.push_back(c);
     }
-    rhs_->evaluations = 0;  // count the integration's evaluations only (these were the set-up's)
 }
 
 BdfStepper::~BdfStepper() = default;

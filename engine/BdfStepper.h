@@ -86,7 +86,9 @@ public:
     int errorTestFailures() const;
     int convergenceFailures() const;
     int newtonIterations() const;
-    long forceEvaluations() const;  // realizations through accelerations, the Jacobian's columns included
+    // Realizations through accelerations by the integration (the Jacobian's columns included; not the
+    // constructor's: the start's derivative and, for stiff_velocities, two per named coordinate).
+    long forceEvaluations() const;
 
 private:
     class Rhs;

@@ -22,9 +22,9 @@
 // (2026-12-20; differences against bdf2 at accuracy 3e-5 with CPodesIntegrator's settings, largest / 95th
 // percentile over the 751 samples):
 //   1. A sample costs the integrator no force evaluation (CPodesIntegrator: two). Same steps and bits: DM 5,318
-//      steps, 11,341 -> 9,840 force evaluations, results.csv identical.
-//   2. Newton's convergence coefficient 0.1 (SUNDIALS' default) instead of CPodesIntegrator's 0.01: DM 8,947
-//      evaluations instead of 9,840, the differences unchanged (PF force 5.9 / 0.19 N against 5.1 / 0.19 N).
+//      steps, 11,341 -> 9,839 force evaluations, results.csv identical.
+//   2. Newton's convergence coefficient 0.1 (SUNDIALS' default) instead of CPodesIntegrator's 0.01: DM 8,946
+//      evaluations instead of 9,839, the differences unchanged (PF force 5.9 / 0.19 N against 5.1 / 0.19 N).
 //   3. The patella's six velocities get an absolute tolerance of (position tolerance) / 10 ms instead of the
 //      position tolerance itself (BdfOptions::stiff_velocities), each only where the start pose holds it stiffly
 //      (omega > 100 rad/s; DM 181-1718, built-in 669-6330 rad/s). With uniform tolerances the patella's angular
