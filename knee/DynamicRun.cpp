@@ -13,6 +13,9 @@ namespace trochlea {
 
 namespace {
 
+// The CPodes BDF integrators (bdf2: order <= 2; cpodes: full order).
+bool isBdf(const std::string& integrator) { return integrator == "bdf2" || integrator == "cpodes"; }
+
 // BdfStepper's relax_time_s for the patella's velocities (knee/DynamicRun.h: accuracy, measured).
 constexpr double kPatellaVelocityRelaxTime_s = 0.01;
 
@@ -88,7 +91,7 @@ bool finiteState(const SimTK::State& s) {
 }  // namespace
 
 double defaultAccuracy(const std::string& integrator) {
-    return integrator == "bdf2" || integrator == "cpodes" ? 3e-4 : 1e-3;
+    return isBdf(integrator) ? 3e-4 : 1e-3;
 }
 
 std::vector<double> sampleTimes(const DynamicRunSettings& s) {
@@ -101,8 +104,8 @@ std::vector<double> sampleTimes(const DynamicRunSettings& s) {
 namespace {
 
 // How a run advances: BdfStepper (bdf2 and cpodes, when no constraint is enabled), else Simbody's integrator
-// behind a TimeStepper. advance() goes toward t and returns false at t or when it stopped short: the caller checks
-// the time limit between calls. An integrator failure throws std::runtime_error, EndOfSimulation sets `ended`.
+// behind a TimeStepper. advance() goes toward t and may stop short of it (after so many internal steps), so that
+// the caller can check the time limit between calls. An integrator failure throws; EndOfSimulation sets `ended`.
 class Stepping {
 public:
     virtual ~Stepping() = default;
@@ -156,7 +159,7 @@ private:
 class SimbodyStepping : public Stepping {
 public:
     SimbodyStepping(const KneeModel& knee, const SimTK::State& start, const DynamicRunSettings& settings) {
-        if (settings.integrator == "cpodes" || settings.integrator == "bdf2") {
+        if (isBdf(settings.integrator)) {
             auto bdf =
                 std::make_unique<SimTK::CPodesIntegrator>(knee.system(), SimTK::CPodes::BDF, SimTK::CPodes::Newton);
             if (settings.integrator == "bdf2") bdf->setOrderLimit(2);  // A-stable orders only (see the header)
@@ -202,10 +205,9 @@ private:
 
 std::unique_ptr<Stepping> makeStepping(const KneeModel& knee, const SimTK::State& start,
                                        const DynamicRunSettings& settings) {
-    const bool bdf = settings.integrator == "cpodes" || settings.integrator == "bdf2";
     SimTK::State probe = start;
     knee.system().realize(probe, SimTK::Stage::Velocity);
-    if (!bdf || BdfStepper::constrained(probe)) return std::make_unique<SimbodyStepping>(knee, start, settings);
+    if (!isBdf(settings.integrator) || BdfStepper::constrained(probe)) return std::make_unique<SimbodyStepping>(knee, start, settings);
     BdfOptions o;
     o.accuracy = settings.accuracy;
     o.order_limit = settings.integrator == "bdf2" ? 2 : 5;
