@@ -531,7 +531,11 @@ RayTargetTriangle prepareRayTarget(const MeshScene::Triangle& t) {
 
 double segmentTriangleGap(const RayTargetTriangle& T, const Vec3& o, const Vec3& dir, double lo, double hi) {
     // G(s) = max_j (alpha_j + beta_j s) over the plane distance (both signs) and the three edge distances: a
-    // convex piecewise-linear function whose minimum over [lo, hi] lies at an end or where two lines cross.
+    // convex piecewise-linear function. Split its lines by slope: Inc(s), the largest rising line, and Dec(s), the
+    // largest falling one, cross at s* = min over rising i of (max over falling d of s_id), s_id where lines i and
+    // d cross (Inc <= Dec exactly when s <= s_id for some d, for every i). max(Inc, Dec) is smallest at s*, so over
+    // [lo, hi] G is smallest at s* clamped into [lo, hi] (flat lines add a constant). At most 6 divisions and one
+    // evaluation of G, where trying every crossing took 10 and up to 10.
     double alpha[5], beta[5];
     alpha[0] = SimTK::dot(T.n, o - T.a);
     beta[0] = SimTK::dot(T.n, dir);
@@ -541,20 +545,30 @@ double segmentTriangleGap(const RayTargetTriangle& T, const Vec3& o, const Vec3&
         alpha[2 + i] = SimTK::dot(T.u[i], o) - T.w[i];
         beta[2 + i] = SimTK::dot(T.u[i], dir);
     }
-    auto G = [&](double s) {
-        double g = alpha[0] + beta[0] * s;
-        for (int j = 1; j < 5; ++j) g = std::max(g, alpha[j] + beta[j] * s);
-        return g;
-    };
-    double best = std::min(G(lo), G(hi));
+    int rising[5], falling[5], nr = 0, nf = 0;
     for (int j = 0; j < 5; ++j) {
-        for (int l = j + 1; l < 5; ++l) {
-            if (beta[j] == beta[l]) continue;
-            const double s = (alpha[l] - alpha[j]) / (beta[j] - beta[l]);
-            if (s > lo && s < hi) best = std::min(best, G(s));
-        }
+        if (beta[j] > 0) rising[nr++] = j;
+        else if (beta[j] < 0) falling[nf++] = j;
     }
-    return std::max(0.0, best);
+    double s = lo;  // no falling line: G never falls, smallest at lo
+    if (nf > 0 && nr == 0) {
+        s = hi;  // never rises: smallest at hi
+    } else if (nf > 0) {
+        double crossing = SimTK::Infinity;
+        for (int a = 0; a < nr; ++a) {
+            const int i = rising[a];
+            double last = -SimTK::Infinity;  // where line i rises above every falling line
+            for (int b = 0; b < nf; ++b) {
+                const int d = falling[b];
+                last = std::max(last, (alpha[d] - alpha[i]) / (beta[i] - beta[d]));
+            }
+            crossing = std::min(crossing, last);
+        }
+        s = std::clamp(crossing, lo, hi);
+    }
+    double g = alpha[0] + beta[0] * s;
+    for (int j = 1; j < 5; ++j) g = std::max(g, alpha[j] + beta[j] * s);
+    return std::max(0.0, g);
 }
 
 void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrder) {

@@ -71,6 +71,65 @@ TEST(ElasticFoundationCache, GapIsALowerBoundOfTheSegmentTriangleDistance) {
     EXPECT_GT(crossing, 20);  // the crossing branch was exercised
 }
 
+// segmentTriangleGap finds the smallest value over [lo, hi] of G(s), the largest of its five lines (plane distance
+// both ways, three edge distances), by where the rising and falling lines cross. Checked against the minimum taken
+// the long way: G at both ends and at every crossing of two of the lines inside the range. Segments that pass
+// beside, through and far from triangles, parallel to their planes or to an edge, and ranges that do and do not
+// contain the crossing.
+TEST(ElasticFoundationCache, GapIsTheSmallestValueOfTheLargestLine) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+    int interior = 0, atEnd = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        MeshScene::Triangle T;
+        T.a = Vec3(u(rng), u(rng), u(rng));
+        T.b = Vec3(u(rng), u(rng), u(rng));
+        T.c = Vec3(u(rng), u(rng), u(rng));
+        const Vec3 nn = SimTK::cross(T.b - T.a, T.c - T.a);
+        if (nn.norm() < 1e-8) continue;
+        T.n = nn / nn.norm();
+        const RayTargetTriangle R = prepareRayTarget(T);
+        const Vec3 o(u(rng), u(rng), u(rng));
+        Vec3 dir(u(rng), u(rng), u(rng));
+        if (trial % 5 == 1) dir -= SimTK::dot(dir, T.n) * T.n;  // parallel to the plane
+        if (trial % 5 == 2) dir = T.b - T.a;                     // parallel to an edge
+        dir /= dir.norm();
+        const double lo = trial % 3 == 0 ? 0.0 : 1e-3 * (trial % 7) / 7.0, hi = lo + 2e-3 * (1 + trial % 4) / 4.0;
+        double alpha[5], beta[5];
+        alpha[0] = SimTK::dot(R.n, o - R.a);
+        beta[0] = SimTK::dot(R.n, dir);
+        alpha[1] = -alpha[0];
+        beta[1] = -beta[0];
+        for (int i = 0; i < 3; ++i) {
+            alpha[2 + i] = SimTK::dot(R.u[i], o) - R.w[i];
+            beta[2 + i] = SimTK::dot(R.u[i], dir);
+        }
+        const auto G = [&](double s) {
+            double g = alpha[0] + beta[0] * s;
+            for (int j = 1; j < 5; ++j) g = std::max(g, alpha[j] + beta[j] * s);
+            return g;
+        };
+        double best = std::min(G(lo), G(hi));
+        bool inside = false;
+        for (int j = 0; j < 5; ++j) {
+            for (int l = j + 1; l < 5; ++l) {
+                if (beta[j] == beta[l]) continue;
+                const double s = (alpha[l] - alpha[j]) / (beta[j] - beta[l]);
+                if (s > lo && s < hi && G(s) < best) {
+                    best = G(s);
+                    inside = true;
+                }
+            }
+        }
+        best = std::max(0.0, best);
+        const double gap = segmentTriangleGap(R, o, dir, lo, hi);
+        ASSERT_NEAR(gap, best, 1e-18 + 1e-12 * best) << trial;
+        ++(inside ? interior : atEnd);
+    }
+    EXPECT_GT(interior, 1000);  // both kinds of minimum were exercised
+    EXPECT_GT(atEnd, 1000);
+}
+
 // The target BVH (split at the median of the centres along the longest axis): every triangle in exactly one
 // leaf, each leaf's box contains its triangles' vertices, each inner node's box contains its children's, and the
 // halves are spatially separated along the split axis (no centre of the left half beyond one of the right).
