@@ -114,25 +114,36 @@ float roundedDown(double x) {
 }
 
 // A free anchor slot (no blocks use it), other than `exclude`, or a new one at the end; its pose set to X_A and its
-// successor cleared (the caller sets its motion terms).
+// successor cleared (the caller sets its motion terms). The lowest free slot, found from firstFreeAnchor: every slot
+// below it is in use, and it stays at or below the slot returned (which is free until its users are counted).
 int claimAnchor(const Transform& X_A, MeshRayCache& cache, int exclude) {
-    int slot = -1;
-    for (int a = 0; a < static_cast<int>(cache.anchors.size()); ++a) {
-        if (cache.anchors[a].users == 0 && a != exclude) {
-            slot = a;
-            break;
+    const int count = static_cast<int>(cache.anchors.size());
+    int slot = -1, skippedFree = -1;
+    for (int a = cache.firstFreeAnchor; a < count; ++a) {
+        if (cache.anchors[a].users != 0) continue;
+        if (a == exclude) {
+            skippedFree = a;
+            continue;
         }
+        slot = a;
+        break;
     }
     if (slot < 0) {
-        slot = static_cast<int>(cache.anchors.size());
+        slot = count;
         cache.anchors.emplace_back();
     }
+    cache.firstFreeAnchor = skippedFree >= 0 ? skippedFree : slot;
     MeshRayCache::Anchor& an = cache.anchors[slot];
     an.X_TC = X_A;
     an.users = 0;
     an.successorCall = -1;
     an.successor = -1;
     return slot;
+}
+
+// One block fewer uses anchor a; a slot left unused becomes free.
+void releaseAnchor(int a, MeshRayCache& cache) {
+    if (--cache.anchors[a].users == 0) cache.firstFreeAnchor = std::min(cache.firstFreeAnchor, a);
 }
 
 // The anchor slot for the pose X_TC of the current call: the one made earlier in this call, else a free or new
@@ -321,6 +332,7 @@ void prepareBlocks(const MeshCullData& cd, double lo, double hi, MeshRayCache& c
         blk.witness = -1;
     }
     cache.anchors.clear();
+    cache.firstFreeAnchor = 0;
     cache.classified = false;
     cache.haveLastPose = false;
 }
@@ -371,7 +383,7 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
     else ++cache.predictedRebuilds;
     blk.anchor = a;
     ++cache.anchors[a].users;
-    if (old >= 0) --cache.anchors[old].users;
+    if (old >= 0) releaseAnchor(old, cache);
     const Transform X_TC_anchor = cache.anchors[a].X_TC;  // the lists are built at the anchor's pose
     const int n = static_cast<int>(cd.order.size());
     const int part = b / cache.rayBlocks;
@@ -496,7 +508,7 @@ void classify(const MeshCullData& cd, const Transform& X_TC, MeshRayCache& cache
         const bool near = cache.bvh.anyLeafOverlaps(lo, hi, cache.farMargin + kSlack);
         if (!near) {
             blk.near = false;
-            if (blk.anchor >= 0) --cache.anchors[blk.anchor].users;
+            if (blk.anchor >= 0) releaseAnchor(blk.anchor, cache);
             blk.anchor = -1;
         } else if (!blk.near || !(blockMotion(X_TC, b, cache) < blk.validFor)) {
             rebuildBlock(cd, X_TC, b, cache);

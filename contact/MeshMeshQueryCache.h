@@ -174,6 +174,7 @@ struct MeshRayCache {
     SimTK::Transform X_TC_classified;
     std::vector<Block> blocks;
     std::vector<Anchor> anchors;  // slots with users == 0 are free
+    int firstFreeAnchor = 0;      // no slot below this index is free (a hint for claiming the lowest free slot)
     long long calls = 0;
     // Sum over the calls of the motion bound of every casting segment point from the previous call's pose, in
     // units of kStepUnit (each rounded up, so the sum is exact and an upper bound); the previous pose.
