@@ -95,6 +95,12 @@ double BundleForce::calcTension(const SimTK::State& state) const {
     return tensionAt(calcLength(state), damping_ == 0 ? 0.0 : calcLengtheningSpeed(state));
 }
 
+BundleForce::Measures BundleForce::calcMeasures(const SimTK::State& state) const {
+    const double length = calcLength(state);
+    return {length, length / slack_length_ - 1,
+            tensionAt(length, damping_ == 0 ? 0.0 : calcLengtheningSpeed(state))};
+}
+
 void BundleForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                             SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
     if (!path_.segmentWrap()) {  // one pass, each body's kinematics fetched once

@@ -35,6 +35,12 @@ public:
     double calcStrain(const SimTK::State& state) const;             // l / l0 - 1, Position stage
     double calcLengtheningSpeed(const SimTK::State& state) const;   // m/s, Velocity stage
     double calcTension(const SimTK::State& state) const;            // N, Velocity stage
+    // The three above from one path length (and one lengthening speed when the bundle has damping), for outputs
+    // that want all three: the same values as calcLength, calcStrain and calcTension, bit for bit.
+    struct Measures {
+        double length_m, strain, tension_N;
+    };
+    Measures calcMeasures(const SimTK::State& state) const;         // Velocity stage
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;

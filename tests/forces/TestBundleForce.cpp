@@ -1,5 +1,6 @@
 // Tests of BundleForce in small Simbody systems: a spring chain's analytic equilibrium under gravity, energy
-// conservation of an undamped pendulum on a Blankevoort bundle, a spring-damper hung mass, and input checks.
+// conservation of an undamped pendulum on a Blankevoort bundle, a spring-damper hung mass (and its measures taken
+// together), and input checks.
 #include "engine/Error.h"
 #include "BundleTestUtil.h"
 #include "forces/BundleForce.h"
@@ -159,6 +160,12 @@ TEST(BundleForce, SpringDamperHangsAtAnalyticLength) {
     mass.setUToFitLinearVelocity(state, Vec3(0, -0.1, 0));
     system.realize(state, Stage::Velocity);
     EXPECT_NEAR(rope->calcTension(state), 2 * kG + 0.5, 1e-9);
+    // calcMeasures gives the same three values from one length and one speed, bit for bit.
+    const BundleForce::Measures m = rope->calcMeasures(state);
+    EXPECT_EQ(m.length_m, rope->calcLength(state));
+    EXPECT_EQ(m.strain, rope->calcStrain(state));
+    EXPECT_EQ(m.tension_N, rope->calcTension(state));
+    EXPECT_NEAR(m.tension_N, 2 * kG + 0.5, 1e-9);
 }
 
 TEST(BundleForce, RejectsBadDescriptions) {
