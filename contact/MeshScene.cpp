@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 #include <utility>
 
 namespace trochlea {
@@ -91,7 +92,7 @@ MeshScene::MeshScene(TriangleMesh mesh, const MeshSceneOptions& options) : mesh_
     }
     weldAndConnect();
     findBoundary();
-    fitCurvatures(options);
+    if (options.fit_curvature) fitCurvatures(options);
     buildEmbree();
 }
 
@@ -307,6 +308,8 @@ void MeshScene::fitCurvatures(const MeshSceneOptions& options) {
 }
 
 SimTK::SymMat33 MeshScene::shapeOperatorAt(int t, const Vec3& w) const {
+    if (vertexShape_.empty())
+        throw std::logic_error("mesh '" + mesh_.source + "': curvature asked of a scene built without it");
     const auto& idx = weldedTri_[t];
     return w[0] * vertexShape_[idx[0]] + w[1] * vertexShape_[idx[1]] + w[2] * vertexShape_[idx[2]];
 }

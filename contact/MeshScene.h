@@ -17,6 +17,9 @@ struct MeshSceneOptions {
     // until at least min_fit_vertices neighbours take part.
     int curvature_rings = 2;
     int min_fit_vertices = 12;
+    // Fit the per-vertex normals and shape operators at all (false: a scene whose curvature no query reads, such as
+    // a tibial insert's for the elastic foundation; then the curvature accessors below must not be called).
+    bool fit_curvature = true;
 };
 
 // Principal curvatures of the surface at a point (1/m, kappa1 >= kappa2, + convex along the outward normal) and
@@ -83,7 +86,9 @@ public:
     // vertices' shape operators interpolated, then restricted to the plane perpendicular to unit normal_M.
     SurfaceCurvature curvatureAt(int t, const SimTK::Vec3& w, const SimTK::Vec3& normal_M) const;
     // The shape operator interpolated at a point of triangle t with barycentric weights w (mesh frame, 1/m).
+    // Throws std::logic_error on a scene built without fit_curvature.
     SimTK::SymMat33 shapeOperatorAt(int t, const SimTK::Vec3& w) const;
+    bool hasCurvature() const { return !vertexShape_.empty(); }
     // Principal curvatures of shape operator S restricted to the plane perpendicular to unit normal_M.
     static SurfaceCurvature principalCurvatures(const SimTK::SymMat33& S, const SimTK::Vec3& normal_M);
 

@@ -153,7 +153,9 @@ KneeModel::KneeModel(ModelDescription description)
     }
 
     if (desc_.tf_contact) {
-        tibialScene_ = std::make_shared<const MeshScene>(implants_.tibial_M);
+        MeshSceneOptions insertOptions;
+        insertOptions.fit_curvature = false;  // the elastic foundation reads no curvature (1.5 % of a DM run's CPU)
+        tibialScene_ = std::make_shared<const MeshScene>(implants_.tibial_M, insertOptions);
         const BodyMesh insert{tibia_.getMobilizedBodyIndex(), implants_.X_TM_tibial, tibialScene_};
         const BodyMesh femoral{matter_.Ground().getMobilizedBodyIndex(), implants_.X_FM_femoral, femoralScene_};
         auto* tf = new ElasticFoundationContactForce(matter_, insert, femoral, tfOptions(*desc_.tf_contact, desc_.side),

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace trochlea {
 namespace {
@@ -72,6 +73,23 @@ TEST(MeshSceneCurvature, SpherePatchIsUmbilicConvex) {
         }
     });
     EXPECT_LT(worst, 0.01);  // 1 %: quadric fit of a 2-ring 4.5 deg wide, where the quartic term is ~1e-3
+}
+
+// Without fit_curvature the scene has the same triangles and topology and no curvature, and says so when asked.
+TEST(MeshSceneCurvature, SceneWithoutCurvatureRefusesCurvatureQueries) {
+    MeshSceneOptions options;
+    options.fit_curvature = false;
+    const TriangleMesh mesh = test::spherePatch(0.03, 0.5, kPi - 0.5, 10, 0, kPi, 12);
+    const MeshScene bare(mesh, options), fitted(mesh);
+    EXPECT_FALSE(bare.hasCurvature());
+    EXPECT_TRUE(fitted.hasCurvature());
+    ASSERT_EQ(bare.triangleCount(), fitted.triangleCount());
+    for (int t = 0; t < bare.triangleCount(); ++t) {
+        EXPECT_EQ(bare.triangle(t).n, fitted.triangle(t).n);
+        EXPECT_EQ(bare.neighbours(t), fitted.neighbours(t));
+    }
+    EXPECT_THROW(bare.shapeOperatorAt(0, Vec3(1.0 / 3)), std::logic_error);
+    EXPECT_THROW(bare.curvatureAt(0, Vec3(1.0 / 3), bare.triangle(0).n), std::logic_error);
 }
 
 TEST(MeshSceneCurvature, CylinderPatchConvexAroundZeroAlong) {
