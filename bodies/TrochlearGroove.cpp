@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace trochlea {
 
@@ -16,12 +17,14 @@ constexpr double kNoData = -std::numeric_limits<double>::infinity();
 
 // Outer envelope of the section of the mesh by the half-plane {C + rho d + z e_z, rho > 0}: env[k] is the
 // largest rho of the section at z = z0 + k dz (kNoData where the section has no point at that z).
-void sectionEnvelope(const TriangleMesh& mesh, const Vec3& C, const Vec3& d, double z0, double dz,
-                     std::vector<double>& env) {
+// Only the triangles listed in `candidates` are looked at (sectionCandidates: every triangle the half-plane can cut).
+void sectionEnvelope(const TriangleMesh& mesh, const std::vector<int>& candidates, const Vec3& C, const Vec3& d,
+                     double z0, double dz, std::vector<double>& env) {
     std::fill(env.begin(), env.end(), kNoData);
     const Vec3 m(-d[1], d[0], 0);  // plane normal: e_z x d
     const int nz = static_cast<int>(env.size());
-    for (const auto& tri : mesh.triangles) {
+    for (const int t : candidates) {
+        const auto& tri = mesh.triangles[t];
         const Vec3* P[3] = {&mesh.vertices[tri[0]], &mesh.vertices[tri[1]], &mesh.vertices[tri[2]]};
         double s[3];
         for (int k = 0; k < 3; ++k) s[k] = SimTK::dot(*P[k] - C, m);
@@ -47,6 +50,52 @@ void sectionEnvelope(const TriangleMesh& mesh, const Vec3& C, const Vec3& d, dou
             if (r > 0) env[k] = std::max(env[k], r);
         }
     }
+}
+
+// Per section i (the half-plane at polar angle phi_i = pi/2 - i step about the axis through C along Z), the
+// triangles it may cut, in index order: those whose vertices' polar angles about the axis span phi_i, widened by
+// one section and 1e-6 rad on each side (far more than the rounding of the angles), and every triangle that comes
+// within 1e-9 m of the axis or spans half a turn or more around it. A triangle left out has all its vertices
+// strictly on one side of the section's plane, or crosses the plane only on the far side of the axis, where the
+// half-plane has no points: sectionEnvelope would skip it. Each triangle spans a few sections instead of all.
+std::vector<std::vector<int>> sectionCandidates(const TriangleMesh& mesh, const Vec3& C, double step, int nSections) {
+    std::vector<std::vector<int>> lists(nSections);
+    const double twoPi = 2 * SimTK::Pi, eps = 1e-6;
+    for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
+        double theta[3];
+        bool everywhere = false;
+        for (int k = 0; k < 3; ++k) {
+            const Vec3& P = mesh.vertices[mesh.triangles[t][k]];
+            const double x = P[0] - C[0], y = P[1] - C[1];
+            if (std::hypot(x, y) < 1e-9) everywhere = true;
+            theta[k] = std::atan2(y, x);
+        }
+        double from = 0, width = 0;
+        if (!everywhere) {
+            std::sort(theta, theta + 3);
+            // The span is the circle minus the largest gap between consecutive angles.
+            const double gaps[3] = {theta[1] - theta[0], theta[2] - theta[1], theta[0] + twoPi - theta[2]};
+            const int g = static_cast<int>(std::max_element(gaps, gaps + 3) - gaps);
+            width = twoPi - gaps[g];
+            from = theta[(g + 1) % 3];
+            if (!(width < SimTK::Pi - 1e-3)) everywhere = true;
+        }
+        if (everywhere) {
+            for (auto& list : lists) list.push_back(t);
+            continue;
+        }
+        // phi_i in [from - eps, from + width + eps] + 2 pi k: i in [(pi/2 - hi) / step, (pi/2 - lo) / step]
+        // (the larger k, the smaller i: in index order, each section once).
+        int last = -1;
+        for (int k = 1; k >= -2; --k) {
+            const double lo = from - eps + twoPi * k, hi = from + width + eps + twoPi * k;
+            const int i0 = std::max(0, static_cast<int>(std::floor((0.5 * SimTK::Pi - hi) / step)) - 1);
+            const int i1 = std::min(nSections - 1, static_cast<int>(std::ceil((0.5 * SimTK::Pi - lo) / step)) + 1);
+            for (int i = std::max(i0, last + 1); i <= i1; ++i) lists[i].push_back(t);
+            last = std::max(last, i1);
+        }
+    }
+    return lists;
 }
 
 struct Valley {
@@ -111,10 +160,17 @@ std::vector<Vec3> findTrochlearSulcus(const TriangleMesh& mesh_F, const Trochlea
     // Polar angle in the sagittal plane from anterior (+X) toward superior (+Y): from straight up (+90 deg) over
     // anterior and distal (-90 deg) to straight posterior (-180 deg).
     const int nSections = static_cast<int>(std::floor(SimTK::Pi * 1.5 / opt.angle_step)) + 1;
+    std::vector<std::vector<int>> candidates;
+    if (opt.angular_prefilter) {
+        candidates = sectionCandidates(mesh_F, C, opt.angle_step, nSections);
+    } else {
+        candidates.assign(nSections, std::vector<int>(mesh_F.triangles.size()));
+        for (auto& list : candidates) std::iota(list.begin(), list.end(), 0);
+    }
     for (int i = 0; i < nSections; ++i) {
         const double phi = 0.5 * SimTK::Pi - i * opt.angle_step;
         const Vec3 d(std::cos(phi), std::sin(phi), 0);
-        sectionEnvelope(mesh_F, C, d, lo[2], dz, env);
+        sectionEnvelope(mesh_F, candidates[i], C, d, lo[2], dz, env);
         const Valley v = deepestValley(env, lo[2], dz, opt.min_crest_height);
         if (!v.found) {
             if (!line.empty()) break;  // the groove has ended

@@ -15,6 +15,9 @@ struct TrochlearGrooveOptions {
     double angle_step = SimTK::convertDegreesToRadians(2.0);  // between sections (rad)
     double ml_sample = 0.25e-3;     // spacing of the samples across each section (m)
     double min_crest_height = 1e-3;  // both crests must rise this far above the groove bottom (m)
+    // Look only at the triangles a section can cut, by their polar angles about the axis (false: at every
+    // triangle for every section, as a check; the line is the same bit for bit).
+    bool angular_prefilter = true;
 };
 
 // The section half-planes contain the axis through the centre of the mesh's sagittal (X-Y) bounding box along Z,

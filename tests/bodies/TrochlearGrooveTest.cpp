@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "bodies/MeshOps.h"
 #include "bodies/ParametricFemoralComponent.h"
@@ -77,6 +78,41 @@ INSTANTIATE_TEST_SUITE_P(, TrochlearGrooveBuiltin,
                                            GrooveCase{"EqualFacets", -3, 6, 6, false},
                                            GrooveCase{"LeftKnee", 2, 7, 5, true}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// The angular prefilter (each section looks only at the triangles whose polar angles about the axis span it) gives
+// the same line, bit for bit, as looking at every triangle: on the built-in component, turned about the axis so
+// that its triangles' angles wrap around +-180 deg at different places, and with a triangle added across the axis
+// (which every section must look at).
+TEST(TrochlearGroove, AngularPrefilterGivesTheSameLineAsEveryTriangle) {
+    const TriangleMesh base = makeFemoralComponent(FemoralComponentParams{});
+    int compared = 0;
+    for (const double turn_deg : {0.0, 50.0, 130.0, 180.0, 235.0, 300.0}) {
+        for (const bool acrossAxis : {false, true}) {
+            TriangleMesh mesh = base;
+            Vec3 lo = mesh.vertices[0], hi = lo;
+            for (const Vec3& v : mesh.vertices)
+                for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+            const Vec3 c = 0.5 * (lo + hi);
+            const SimTK::Rotation R(SimTK::convertDegreesToRadians(turn_deg), SimTK::ZAxis);
+            for (Vec3& v : mesh.vertices) v = c + R * (v - c);
+            if (acrossAxis) {  // inside the bounds, so the axis stays where it was
+                const int n = static_cast<int>(mesh.vertices.size());
+                mesh.vertices.push_back(c + Vec3(-5e-3, -4e-3, 0));
+                mesh.vertices.push_back(c + Vec3(6e-3, -3e-3, 2e-3));
+                mesh.vertices.push_back(c + Vec3(0, 7e-3, -2e-3));
+                mesh.triangles.push_back({n, n + 1, n + 2});
+            }
+            TrochlearGrooveOptions everyTriangle;
+            everyTriangle.angular_prefilter = false;
+            const std::vector<Vec3> fast = findTrochlearSulcus(mesh), slow = findTrochlearSulcus(mesh, everyTriangle);
+            ASSERT_EQ(fast.size(), slow.size()) << turn_deg;
+            for (std::size_t i = 0; i < fast.size(); ++i)
+                for (int k = 0; k < 3; ++k) EXPECT_EQ(fast[i][k], slow[i][k]) << turn_deg << " point " << i;
+            if (!slow.empty()) ++compared;
+        }
+    }
+    EXPECT_GE(compared, 6);  // a groove was found (the comparison was not of empty lines) in most of the turns
+}
 
 TEST(TrochlearGroove, FlatPlateHasNoGroove) {
     TriangleMesh m;
