@@ -38,10 +38,14 @@ struct Segment {
     Vec3 o, dir, inv;
     double s0, s1;
     bool finiteInv = true;  // every reciprocal finite (false only for a sub-normal direction component)
+    bool allNonZero = true;  // no direction component is zero
+    int nearHi[3] = {0, 0, 0};  // per axis: 1 if the slab is entered through the box's upper face (inv < 0)
     Segment(const Vec3& o_, const Vec3& dir_, double lo, double hi) : o(o_), dir(dir_), s0(lo), s1(hi) {
         for (int k = 0; k < 3; ++k) {
             inv[k] = dir[k] != 0 ? 1.0 / dir[k] : 0.0;
             if (!std::isfinite(inv[k])) finiteInv = false;
+            if (dir[k] == 0) allNonZero = false;
+            nearHi[k] = inv[k] < 0 ? 1 : 0;
         }
     }
 };
@@ -49,9 +53,22 @@ struct Segment {
 // Whether the segment meets box [lo, hi] grown by `grow` (slab test). With finite reciprocals (no slab bound is
 // NaN) the interval is clipped by all three slabs before the one comparison (clipping only shrinks it, so an early
 // exit would give the same answer), with min and max instead of branches that the descents mispredict; otherwise
-// as first written, with the swap and the early exit.
+// as first written, with the swap and the early exit. When no component is zero either (nearly always), each
+// slab's entry and exit are read from the faces the direction's signs select: (lo - grow - o) inv <= (hi + grow -
+// o) inv exactly when inv > 0 (rounding is monotone), so these are the same two values min and max would pick.
 bool segmentMeetsBox(const Segment& g, const Vec3& lo, const Vec3& hi, double grow) {
     double s0 = g.s0, s1 = g.s1;
+    if (g.finiteInv && g.allNonZero) {
+        const double* box[2] = {&lo[0], &hi[0]};
+        for (int k = 0; k < 3; ++k) {
+            const int n = g.nearHi[k];
+            const double entry = n ? box[1][k] + grow : box[0][k] - grow;
+            const double exit = n ? box[0][k] - grow : box[1][k] + grow;
+            s0 = std::max(s0, (entry - g.o[k]) * g.inv[k]);
+            s1 = std::min(s1, (exit - g.o[k]) * g.inv[k]);
+        }
+        return s0 <= s1;
+    }
     for (int k = 0; k < 3; ++k) {
         const double a = lo[k] - grow, b = hi[k] + grow;
         if (g.dir[k] == 0) {
