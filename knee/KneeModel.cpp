@@ -73,6 +73,11 @@ ElasticFoundationOptions tfOptions(const TfContactModel& tf, Side side) {
     o.linear = !tf.nonlinear;
     o.lateral_is_plus_z = side == Side::Right;
     o.hunt_crossley_damping = tf.hunt_crossley_damping;
+    // Casting blocks farther than this from every femoral leaf box keep no candidate lists (reclassified after this
+    // much motion of the whole insert). No effect on results. DM seated extension, instructions (callgrind):
+    // 16.70 G at the library's 2 mm, 16.17 G at 1 mm, 16.03 G at 0.7 mm (-4.0 %); built-in knee 4.235 G, 4.206 G,
+    // 4.214 G. Fewer near blocks in the insert's dish rebuild their lists; classifications come more often.
+    o.far_margin = 0.7e-3;
     return o;
 }
 
