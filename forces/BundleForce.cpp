@@ -101,6 +101,13 @@ BundleForce::Measures BundleForce::calcMeasures(const SimTK::State& state) const
             tensionAt(length, damping_ == 0 ? 0.0 : calcLengtheningSpeed(state))};
 }
 
+BundleForce::Measures BundleForce::calcMeasures(const SimTK::State& state, const BodyKinematics_G* bodies_G) const {
+    if (path_.segmentWrap()) return calcMeasures(state);
+    double length = 0, speed = 0;
+    path_.measureStraight(bodies_G, damping_ != 0, length, speed);
+    return {length, length / slack_length_ - 1, tensionAt(length, damping_ == 0 ? 0.0 : speed)};
+}
+
 void BundleForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                             SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const {
     if (!path_.segmentWrap()) {  // one pass, each body's kinematics fetched once

@@ -41,6 +41,9 @@ public:
         double length_m, strain, tension_N;
     };
     Measures calcMeasures(const SimTK::State& state) const;         // Velocity stage
+    // The same from the bodies' kinematics already fetched (as applyForce takes them; a wrapped path fetches its
+    // own). The same bits.
+    Measures calcMeasures(const SimTK::State& state, const BodyKinematics_G* bodies_G) const;
 
     void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>& particleForces, SimTK::Vector& mobilityForces) const override;

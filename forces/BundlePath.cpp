@@ -142,6 +142,18 @@ double BundlePath::calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& mat
     return speed;
 }
 
+void BundlePath::measureStraight(const BodyKinematics_G* bodies_G, bool withSpeed, double& length_m,
+                                 double& speed_m_per_s) const {
+    SimTK::Vector_<SimTK::SpatialVec> none;  // a zero tension adds no force
+    applyStraightTension(bodies_G, withSpeed,
+                         [&](double length, double speed) {
+                             length_m = length;
+                             speed_m_per_s = speed;
+                             return 0.0;
+                         },
+                         none);
+}
+
 void BundlePath::applyTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                               double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
     if (tension == 0) return;

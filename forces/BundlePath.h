@@ -87,6 +87,12 @@ public:
     double applyStraightTension(const BodyKinematics_G* bodies_G, bool withSpeed, const TensionOf& tensionOf,
                                 SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const;
 
+    // A path without a wrap: its length (m) and, if withSpeed, its lengthening speed (m/s, else 0) from the bodies'
+    // kinematics already fetched, as applyStraightTension computes them (the same bits as calcLength and
+    // calcLengtheningSpeed). Throws std::logic_error on a path with a wrap.
+    void measureStraight(const BodyKinematics_G* bodies_G, bool withSpeed, double& length_m,
+                         double& speed_m_per_s) const;
+
 private:
     // The one pass of applyStraightTension; kinematicsOf(index) returns the BodyKinematics_G of a body.
     template <class KinematicsOf, class TensionOf>

@@ -39,6 +39,29 @@ void BundleSetForce::calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::
     for (const auto& b : bundles_) b->applyForce(state, table, bodyForces);
 }
 
+std::vector<BundleForce::Measures> measureBundles(const SimTK::SimbodyMatterSubsystem& matter,
+                                                  const SimTK::State& state,
+                                                  const std::vector<const BundleForce*>& bundles) {
+    std::vector<BodyKinematics_G> table(matter.getNumBodies());
+    std::vector<bool> fetched(matter.getNumBodies(), false);
+    std::vector<BundleForce::Measures> out;
+    out.reserve(bundles.size());
+    for (const BundleForce* b : bundles) {
+        if (!b->path().segmentWrap()) {
+            for (const auto& station : b->path().stations()) {
+                const int i = station.first;
+                if (fetched[i]) continue;
+                const SimTK::MobilizedBody& body = matter.getMobilizedBody(station.first);
+                table[i].X_GB = &body.getBodyTransform(state);
+                table[i].V_GB = &body.getBodyVelocity(state);
+                fetched[i] = true;
+            }
+        }
+        out.push_back(b->calcMeasures(state, table.data()));
+    }
+    return out;
+}
+
 SimTK::Real BundleSetForce::calcPotentialEnergy(const SimTK::State& state) const {
     SimTK::Real energy = 0;
     for (const auto& b : bundles_) energy += b->calcPotentialEnergy(state);

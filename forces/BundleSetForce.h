@@ -37,4 +37,11 @@ private:
     bool needsVelocity_ = false;                      // some bundle has damping
 };
 
+// Every bundle's length, strain and tension (BundleForce::calcMeasures), in the given order, with the transforms and
+// velocities of the bodies the straight paths touch fetched from the state once (Velocity stage). The same bits as
+// calling calcMeasures(state) on each.
+std::vector<BundleForce::Measures> measureBundles(const SimTK::SimbodyMatterSubsystem& matter,
+                                                  const SimTK::State& state,
+                                                  const std::vector<const BundleForce*>& bundles);
+
 }  // namespace trochlea

@@ -1,6 +1,7 @@
 #include "knee/KneeRecorder.h"
 
 #include "engine/Units.h"
+#include "forces/BundleSetForce.h"
 #include "knee/BisectOffset.h"
 #include "knee/KneeCoordinates.h"
 #include "trochlea_git_hash.h"
@@ -182,10 +183,8 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
                                cop(tf.medial, 2), cop(tf.lateral, 0), cop(tf.lateral, 2), tf.total.area * 1e6,
                                tf.total.max_pressure * 1e-6});
     }
-    for (const BundleForce* b : knee.bundles()) {
-        const BundleForce::Measures m = b->calcMeasures(s);
+    for (const BundleForce::Measures& m : measureBundles(knee.matter(), s, knee.bundles()))
         row.insert(row.end(), {toMm(m.length_m), m.strain, m.tension_N});
-    }
 
     if (eq.iterations < 0) row.insert(row.end(), {kNaN, kNaN, kNaN, kNaN});  // no equilibrium at this row
     else

@@ -1,7 +1,8 @@
 // Tests of BundleSetForce: many bundles in one force element add, bit for bit, what the bundles add one by one
 // (straight, via-point, ground-anchored, wrapped, slack, damped and undamped, Blankevoort and spring-damper), at
 // general poses and velocities of two free bodies; the same system forces and accelerations as one Simbody force
-// element per bundle when split into an undamped and a damped set; energy and dependsOnlyOnPositions.
+// element per bundle when split into an undamped and a damped set; energy and dependsOnlyOnPositions; the
+// bundles' measures taken together.
 #include "forces/BundleSetForce.h"
 #include "BundleTestUtil.h"
 
@@ -160,6 +161,28 @@ TEST(BundleSetForce, AddsWhatTheBundlesAddOneByOneBitForBit) {
     EXPECT_EQ(wrapping, 3);
     EXPECT_GE(damping, 2);
     EXPECT_EQ(pulling, 5);
+}
+
+// measureBundles (the bodies' kinematics fetched once) gives each bundle's length, strain and tension with the same
+// bits as calcLength, calcStrain and calcTension one by one: straight, via-point, wrapped, damped and slack bundles.
+TEST(BundleSetForce, MeasureBundlesGivesTheOneByOneMeasuresBitForBit) {
+    Scene t;
+    BundleSetForce set(t.rig.matter, make(t.rig, t.d, t.l0));
+    int damped = 0;
+    for (int pose = 0; pose < 3; ++pose) {
+        t.rig.pose(t.state, pose);
+        t.rig.system.realize(t.state, Stage::Velocity);
+        const std::vector<BundleForce::Measures> m = measureBundles(t.rig.matter, t.state, set.bundles());
+        ASSERT_EQ(m.size(), set.bundles().size());
+        for (std::size_t i = 0; i < m.size(); ++i) {
+            const BundleForce& b = *set.bundles()[i];
+            EXPECT_TRUE(sameBits(m[i].length_m, b.calcLength(t.state))) << b.name();
+            EXPECT_TRUE(sameBits(m[i].strain, b.calcStrain(t.state))) << b.name();
+            EXPECT_TRUE(sameBits(m[i].tension_N, b.calcTension(t.state))) << b.name();
+            if (t.d[i].damping > 0 && b.calcLengtheningSpeed(t.state) != 0 && m[i].tension_N > 0) ++damped;
+        }
+    }
+    EXPECT_GE(damped, 3);  // the speed term took part
 }
 
 TEST(BundleSetForce, SplitSetsGiveTheSystemForcesOfOneElementPerBundle) {
