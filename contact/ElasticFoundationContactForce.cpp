@@ -62,6 +62,11 @@ EfContactResult ElasticFoundationContactForce::evaluate(const SimTK::State& stat
     return result_G_;
 }
 
+const EfContactResult& ElasticFoundationContactForce::evaluateInPlace(const SimTK::State& state) const {
+    computeInto(state);
+    return result_G_;
+}
+
 void ElasticFoundationContactForce::calcForce(const SimTK::State& state,
                                               SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                                               SimTK::Vector_<Vec3>& /*particleForces*/,

@@ -35,6 +35,8 @@ public:
 
     // The contact as calcForce applies it, in ground (state realized to Position at least).
     EfContactResult evaluate(const SimTK::State& state) const;
+    // The same without the copy: valid until the next evaluation of this force.
+    const EfContactResult& evaluateInPlace(const SimTK::State& state) const;
     // The last evaluation's result (from calcForce, calcPotentialEnergy or evaluate), in ground; no allocation.
     const EfContactResult& lastResult() const { return result_G_; }
 

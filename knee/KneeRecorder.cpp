@@ -20,13 +20,6 @@ const char* kPatellarTendonGroup = "patellar_tendon";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-double patellarTendonForce(const KneeModel& knee) {
-    double f = 0;
-    for (const BundleForce* b : knee.bundles())
-        if (b->group() == kPatellarTendonGroup) f += b->calcTension(knee.state());
-    return f;
-}
-
 KneeRecorder::KneeRecorder(const KneeModel& knee, bool dynamic, bool tfContact)
     : KneeRecorder(knee, dynamic, KneeRecorderOptions{}, tfContact) {}
 
@@ -166,7 +159,11 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
                            any ? toMm(pf.centre_of_force_G[2]) : kNaN, toMm(maxDepth), any ? toDeg(rim) : kNaN});
 
     const double fq = knee.quadricepsForce();
-    const double fpt = patellarTendonForce(knee);
+    // Every bundle's measures, taken once: the tendon's force here, the bundle columns below.
+    const std::vector<BundleForce::Measures> bundles = measureBundles(knee.matter(), s, knee.bundles());
+    double fpt = 0;  // patellarTendonForce's sum, in the same order
+    for (std::size_t i = 0; i < bundles.size(); ++i)
+        if (knee.bundles()[i]->group() == kPatellarTendonGroup) fpt += bundles[i].tension_N;
     row.insert(row.end(), {fq, knee.quadriceps().isWrapping(s) ? 1.0 : 0.0, fpt, fq > 0 ? fpt / fq : kNaN});
     if (pfMesh_) {  // the PF evaluation above left its result in the force
         const EfContactResult& last = knee.pfMeshContact()->lastResult();
@@ -174,7 +171,7 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
     }
 
     if (tf_) {
-        const EfContactResult tf = knee.tfContact()->evaluate(s);
+        const EfContactResult& tf = knee.tfContact()->evaluateInPlace(s);
         const SimTK::Transform& X_FT = knee.matter().getMobilizedBody(knee.tibiaIndex()).getBodyTransform(s);
         auto cop = [&](const EfCompartment& c, int axis) {
             return c.load_N > 0 ? toMm((~X_FT * c.centre_of_pressure)[axis]) : kNaN;
@@ -183,8 +180,7 @@ std::vector<double> KneeRecorder::sample(KneeModel& knee, const EquilibriumRepor
                                cop(tf.medial, 2), cop(tf.lateral, 0), cop(tf.lateral, 2), tf.total.area * 1e6,
                                tf.total.max_pressure * 1e-6});
     }
-    for (const BundleForce::Measures& m : measureBundles(knee.matter(), s, knee.bundles()))
-        row.insert(row.end(), {toMm(m.length_m), m.strain, m.tension_N});
+    for (const BundleForce::Measures& m : bundles) row.insert(row.end(), {toMm(m.length_m), m.strain, m.tension_N});
 
     if (eq.iterations < 0) row.insert(row.end(), {kNaN, kNaN, kNaN, kNaN});  // no equilibrium at this row
     else

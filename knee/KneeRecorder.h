@@ -47,7 +47,4 @@ private:
     KneeRecorderOptions options_;
 };
 
-// Sum of the tensions of the bundles of the group `patellar_tendon` (N).
-double patellarTendonForce(const KneeModel& knee);
-
 }  // namespace trochlea
