@@ -307,9 +307,14 @@ void MeshScene::fitCurvatures(const MeshSceneOptions& options) {
     }
 }
 
+namespace {
+[[noreturn]] __attribute__((noinline, cold)) void throwNoCurvature(const std::string& source) {
+    throw std::logic_error("mesh '" + source + "': curvature asked of a scene built without it");
+}
+}  // namespace
+
 SimTK::SymMat33 MeshScene::shapeOperatorAt(int t, const Vec3& w) const {
-    if (vertexShape_.empty())
-        throw std::logic_error("mesh '" + mesh_.source + "': curvature asked of a scene built without it");
+    if (vertexShape_.empty()) [[unlikely]] throwNoCurvature(mesh_.source);  // out of the hot path's code
     const auto& idx = weldedTri_[t];
     return w[0] * vertexShape_[idx[0]] + w[1] * vertexShape_[idx[1]] + w[2] * vertexShape_[idx[2]];
 }
