@@ -28,6 +28,17 @@ using SimTK::Vec3;
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool sameBits(const Vec3& a, const Vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// A triangle with vertices drawn from u (a, b, c in turn) and its unit normal; false if nearly degenerate.
+bool randomTriangle(std::mt19937& rng, std::uniform_real_distribution<double>& u, MeshScene::Triangle& T) {
+    T.a = Vec3(u(rng), u(rng), u(rng));
+    T.b = Vec3(u(rng), u(rng), u(rng));
+    T.c = Vec3(u(rng), u(rng), u(rng));
+    const Vec3 nn = SimTK::cross(T.b - T.a, T.c - T.a);
+    if (nn.norm() < 1e-8) return false;
+    T.n = nn / nn.norm();
+    return true;
+}
+
 // The proof's key inequality: segmentTriangleGap <= the distance from every point of the segment to the triangle
 // (sampled densely, distances by the exact closest point), and it is 0 when the segment crosses the triangle.
 TEST(ElasticFoundationCache, GapIsALowerBoundOfTheSegmentTriangleDistance) {
@@ -36,12 +47,7 @@ TEST(ElasticFoundationCache, GapIsALowerBoundOfTheSegmentTriangleDistance) {
     int crossing = 0;
     for (int trial = 0; trial < 2000; ++trial) {
         MeshScene::Triangle T;
-        T.a = Vec3(u(rng), u(rng), u(rng));
-        T.b = Vec3(u(rng), u(rng), u(rng));
-        T.c = Vec3(u(rng), u(rng), u(rng));
-        const Vec3 nn = SimTK::cross(T.b - T.a, T.c - T.a);
-        if (nn.norm() < 1e-8) continue;
-        T.n = nn / nn.norm();
+        if (!randomTriangle(rng, u, T)) continue;
         const RayTargetTriangle R = prepareRayTarget(T);
         const Vec3 o(u(rng), u(rng), u(rng));
         Vec3 dir(u(rng), u(rng), u(rng));
@@ -82,12 +88,7 @@ TEST(ElasticFoundationCache, GapIsTheSmallestValueOfTheLargestLine) {
     int interior = 0, atEnd = 0;
     for (int trial = 0; trial < 20000; ++trial) {
         MeshScene::Triangle T;
-        T.a = Vec3(u(rng), u(rng), u(rng));
-        T.b = Vec3(u(rng), u(rng), u(rng));
-        T.c = Vec3(u(rng), u(rng), u(rng));
-        const Vec3 nn = SimTK::cross(T.b - T.a, T.c - T.a);
-        if (nn.norm() < 1e-8) continue;
-        T.n = nn / nn.norm();
+        if (!randomTriangle(rng, u, T)) continue;
         const RayTargetTriangle R = prepareRayTarget(T);
         const Vec3 o(u(rng), u(rng), u(rng));
         Vec3 dir(u(rng), u(rng), u(rng));
