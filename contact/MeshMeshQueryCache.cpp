@@ -188,13 +188,20 @@ int newAnchorAt(const Transform& X_A, MeshRayCache& cache) {
     return slot;
 }
 
-// The anchor for blocks leaving anchor `old` in this call: the pose X_TC moved on by the motion from old's pose
-// to X_TC, scaled so that the motion bound of block b (the first of them) from X_TC is half the margin; -1 if
-// there is no motion to follow (the caller then anchors at X_TC).
+// The anchor for blocks leaving anchor `old` in this call: the call's predicted anchor if one was made, else the
+// pose X_TC moved on by the motion from old's pose to X_TC, scaled so that the motion bound of block b (the first
+// of them) from X_TC is half the margin; -1 if there is no motion to follow (the caller then anchors at X_TC). Any
+// pose serves (the lists are built at the anchor's pose); the caller checks that the block's own bound from it
+// leaves room.
 int predictedAnchor(const Transform& X_TC, int old, int b, MeshRayCache& cache) {
     if (cache.anchors[old].successorCall == cache.calls) return cache.anchors[old].successor;
+    int result = cache.callPredicted;
+    if (result >= 0) {
+        cache.anchors[old].successorCall = cache.calls;
+        cache.anchors[old].successor = result;
+        return result;
+    }
     const Transform X_old = cache.anchors[old].X_TC;
-    int result = -1;
     const SimTK::Rotation step = X_TC.R() * ~X_old.R();
     const SimTK::Vec4 aa = step.convertRotationToAngleAxis();
     const Vec3 dp = X_TC.p() - X_old.p();
@@ -213,6 +220,7 @@ int predictedAnchor(const Transform& X_TC, int old, int b, MeshRayCache& cache) 
     }
     cache.anchors[old].successorCall = cache.calls;
     cache.anchors[old].successor = result;
+    cache.callPredicted = result;
     return result;
 }
 
@@ -699,6 +707,7 @@ void findMeshOverlapsCached(const MeshScene& casting, const MeshScene& target, c
     }
     ++cache.calls;
     cache.callAnchor = -1;
+    cache.callPredicted = -1;
     // The motion since the previous call, in whole kStepUnits rounded up (+1 for the rounding of the bound); a
     // step of a metre or more (or not finite) instead makes every anchor's bound unknown.
     if (cache.haveLastPose) {

@@ -16,7 +16,7 @@
 // Any pose can serve as an anchor, as long as the motion is bounded from it: in steady motion a block is rebuilt
 // at a pose extrapolated half a margin ahead along its motion since its last anchor (when the block's motion
 // bound from there to the current pose is below 3/4 of the margin), so its lists stay valid for about 1.5
-// margins of further motion instead of one.
+// margins of further motion instead of one. The first such pose of a call serves every block rebuilt ahead in it.
 // Two parts per segment. Each segment is cut at depth kSplitDepth into a near part [min, split] and a far part
 // [split, max] (when the range spans it), and each part has its own blocks, bounds, anchors and lists, built with
 // gap bounds of that part: a target triangle hit at depth s lies within the motion of the part that contains s,
@@ -137,7 +137,7 @@ struct MeshRayCache {
         double movedAt = SimTK::Infinity;
         long long stepSumAt = 0;
         // Blocks leaving this anchor in call successorCall were rebuilt at anchor `successor` (-1: at the call's
-        // own pose), a pose extrapolated ahead along the motion from this anchor to that call's pose.
+        // own pose), a pose extrapolated ahead along the motion (MeshRayCache::callPredicted).
         long long successorCall = -1;
         int successor = -1;
     };
@@ -183,6 +183,11 @@ struct MeshRayCache {
     bool haveLastPose = false;
     SimTK::Transform X_TC_last;
     int callAnchor = -1;  // anchor made in the current call, if any
+    // The anchor predicted ahead in the current call, if any (the first block rebuilt ahead made it): shared by
+    // every block rebuilt ahead in the call, whichever anchor it leaves, so that few anchors are alive and few
+    // anchors' motion terms are computed per call (one per block rebuilt ahead before: DM seated extension 1.73 M
+    // anchor updates, now 146 k; 3 % more rebuilds; 2 % fewer instructions).
+    int callPredicted = -1;
     std::vector<int> leafScratch;
     std::vector<int> frontier, stack;  // rebuild scratch: a block's BVH frontier, a segment's descent stack
 
