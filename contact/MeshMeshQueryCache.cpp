@@ -8,6 +8,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace trochlea {
 
 using SimTK::Transform;
@@ -87,6 +91,33 @@ bool segmentMeetsBox(const Segment& g, const Vec3& lo, const Vec3& hi, double gr
         }
     }
     return s0 <= s1;
+}
+
+// Which of two boxes (cb, axis by axis), grown by `grow`, the segment meets: bit 0 the first box, bit 1 the second.
+// The same slab test as segmentMeetsBox, box by box (with finite nonzero reciprocals the same arithmetic and
+// comparisons, two boxes per SSE2 instruction; otherwise segmentMeetsBox on each).
+int segmentMeetsPair(const Segment& g, const TargetBvh::ChildBoxes& cb, double grow) {
+#if defined(__SSE2__)
+    if (g.finiteInv && g.allNonZero) {
+        const __m128d gr = _mm_set1_pd(grow);
+        __m128d s0 = _mm_set1_pd(g.s0), s1 = _mm_set1_pd(g.s1);
+        for (int k = 0; k < 3; ++k) {
+            const __m128d lo = _mm_load_pd(cb.lo[k]), hi = _mm_load_pd(cb.hi[k]);
+            const __m128d entry = g.nearHi[k] ? _mm_add_pd(hi, gr) : _mm_sub_pd(lo, gr);
+            const __m128d exit = g.nearHi[k] ? _mm_sub_pd(lo, gr) : _mm_add_pd(hi, gr);
+            const __m128d o = _mm_set1_pd(g.o[k]), inv = _mm_set1_pd(g.inv[k]);
+            s0 = _mm_max_pd(s0, _mm_mul_pd(_mm_sub_pd(entry, o), inv));
+            s1 = _mm_min_pd(s1, _mm_mul_pd(_mm_sub_pd(exit, o), inv));
+        }
+        return _mm_movemask_pd(_mm_cmple_pd(s0, s1));
+    }
+#endif
+    int mask = 0;
+    for (int c = 0; c < 2; ++c) {
+        const Vec3 lo(cb.lo[0][c], cb.lo[1][c], cb.lo[2][c]), hi(cb.hi[0][c], cb.hi[1][c], cb.hi[2][c]);
+        if (segmentMeetsBox(g, lo, hi, grow)) mask |= 1 << c;
+    }
+    return mask;
 }
 
 // AABB in frame A of box [lo, hi] given in frame B (exact for the box's corners up to rounding).
@@ -461,6 +492,18 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
         if (!frontierReady) {  // once per block, when a segment is first cast (one more kSlack for rounding)
             nodeTests += collectFrontier(bvh, hullLo, hullHi, search + 3 * kSlack, cache.frontier);
             cache.stack.resize(cache.frontier.size() + 64);
+            // The frontier's boxes two by two (an odd last one paired with itself, its second bit ignored).
+            const int nf = static_cast<int>(cache.frontier.size());
+            cache.frontierBoxes.resize((nf + 1) / 2);
+            for (int q = 0; q < static_cast<int>(cache.frontierBoxes.size()); ++q) {
+                for (int c = 0; c < 2; ++c) {
+                    const TargetBvh::Node& fn = bvh.nodes[cache.frontier[std::min(2 * q + c, nf - 1)]];
+                    for (int k = 0; k < 3; ++k) {
+                        cache.frontierBoxes[q].lo[k][c] = fn.lo[k];
+                        cache.frontierBoxes[q].hi[k][c] = fn.hi[k];
+                    }
+                }
+            }
             frontierReady = true;
         }
         // Descend the BVH along the segment: a node's box contains its children's, so a grown box the segment
@@ -469,17 +512,30 @@ void rebuildBlock(const MeshCullData& cd, const Transform& X_TC, int b, MeshRayC
         // the block's smallest unlisted gap is needed.
         // Every node the descent from the root would reach lies under a frontier node (its ancestors' grown boxes
         // meet the segment, which lies in the block's bounds), and the frontier is in the descent's order.
+        // The stack holds nodes whose grown boxes meet the segment: the frontier's, tested two by two and pushed
+        // so that the first is taken first, then each inner node's children, tested together when it is taken (at
+        // a search radius no smaller than the one at which the test would otherwise have been made: the same
+        // nodes or more).
         int* stack = cache.stack.data();
         int top = 0;
-        for (auto f = cache.frontier.rbegin(); f != cache.frontier.rend(); ++f) stack[top++] = *f;
+        {
+            const int nf = static_cast<int>(cache.frontier.size());
+            for (int p = static_cast<int>(cache.frontierBoxes.size()) - 1; p >= 0; --p) {
+                const int meets = segmentMeetsPair(seg, cache.frontierBoxes[p], search + 2 * kSlack);
+                const bool second = 2 * p + 1 < nf;
+                nodeTests += second ? 2 : 1;
+                if (second && (meets & 2)) stack[top++] = cache.frontier[2 * p + 1];
+                if (meets & 1) stack[top++] = cache.frontier[2 * p];
+            }
+        }
         while (top > 0) {
             const int ni = stack[--top];
             const TargetBvh::Node& node = bvh.nodes[ni];
-            ++nodeTests;
-            if (!segmentMeetsBox(seg, node.lo, node.hi, search + 2 * kSlack)) continue;
             if (node.count == 0) {
-                stack[top++] = node.right;
-                stack[top++] = ni + 1;
+                nodeTests += 2;
+                const int meets = segmentMeetsPair(seg, bvh.childBoxes[ni], search + 2 * kSlack);
+                if (meets & 2) stack[top++] = node.right;
+                if (meets & 1) stack[top++] = ni + 1;
                 continue;
             }
             for (int j = node.first; j < node.first + node.count; ++j) {
@@ -619,6 +675,17 @@ void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrd
         centre[t] = (T.a + T.b + T.c) / 3.0;
     }
     if (!order.empty()) buildNode(*this, centre, 0, static_cast<int>(order.size()));
+    childBoxes.assign(nodes.size(), ChildBoxes{});
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        if (nodes[i].count > 0) continue;
+        const Node* child[2] = {&nodes[i + 1], &nodes[nodes[i].right]};
+        for (int c = 0; c < 2; ++c) {
+            for (int k = 0; k < 3; ++k) {
+                childBoxes[i].lo[k][c] = child[c]->lo[k];
+                childBoxes[i].hi[k][c] = child[c]->hi[k];
+            }
+        }
+    }
     tri.resize(order.size());
     for (std::size_t j = 0; j < order.size(); ++j) tri[j] = prepareRayTarget(target.triangle(order[j]));
 }

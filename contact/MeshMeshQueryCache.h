@@ -106,6 +106,13 @@ struct TargetBvh {
     // The prepared triangles in the order of `order` (tri[j] is triangle order[j]): a leaf's triangles, and the
     // triangles of one neighbourhood, lie together in memory. Cache entries and witnesses index this order.
     std::vector<RayTargetTriangle> tri;
+    // Per node, its two children's boxes axis by axis ([k][0] the left child's, node + 1; [k][1] the right's), so
+    // that a descent tests both children in one pass (zero for leaves).
+    struct ChildBoxes {
+        alignas(16) double lo[3][2];
+        alignas(16) double hi[3][2];
+    };
+    std::vector<ChildBoxes> childBoxes;
 
     void build(const MeshScene& target, const std::vector<int>& mortonOrder);
     // True if some leaf box, grown by `grow`, overlaps box [lo, hi].
@@ -190,6 +197,7 @@ struct MeshRayCache {
     int callPredicted = -1;
     std::vector<int> leafScratch;
     std::vector<int> frontier, stack;  // rebuild scratch: a block's BVH frontier, a segment's descent stack
+    std::vector<TargetBvh::ChildBoxes> frontierBoxes;  // rebuild scratch: the frontier's boxes two by two
 
     // Counters (diagnostics, not results): block list rebuilds and far/near classifications since construction;
     // near blocks and exact ray-triangle tests of the last call.
