@@ -37,6 +37,28 @@ bool boxesOverlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3&
     return true;
 }
 
+// Which of two boxes (cb, axis by axis), grown by `grow`, overlap box [lo, hi]: bit 0 the first, bit 1 the second.
+// boxesOverlap on each (the same comparisons, two boxes per SSE2 instruction).
+int boxOverlapsPair(const Vec3& lo, const Vec3& hi, const TargetBvh::ChildBoxes& cb, double grow) {
+#if defined(__SSE2__)
+    const __m128d gr = _mm_set1_pd(grow);
+    __m128d apart = _mm_setzero_pd();
+    for (int k = 0; k < 3; ++k) {
+        const __m128d blo = _mm_load_pd(cb.lo[k]), bhi = _mm_load_pd(cb.hi[k]);
+        apart = _mm_or_pd(apart, _mm_cmpgt_pd(_mm_set1_pd(lo[k]), _mm_add_pd(bhi, gr)));
+        apart = _mm_or_pd(apart, _mm_cmpgt_pd(_mm_sub_pd(blo, gr), _mm_set1_pd(hi[k])));
+    }
+    return ~_mm_movemask_pd(apart) & 3;
+#else
+    int mask = 0;
+    for (int c = 0; c < 2; ++c) {
+        const Vec3 blo(cb.lo[0][c], cb.lo[1][c], cb.lo[2][c]), bhi(cb.hi[0][c], cb.hi[1][c], cb.hi[2][c]);
+        if (boxesOverlap(lo, hi, blo, bhi, grow)) mask |= 1 << c;
+    }
+    return mask;
+#endif
+}
+
 // A segment o + s dir, s in [s0, s1], with the reciprocals of its direction's components (for slab tests).
 struct Segment {
     Vec3 o, dir, inv;
@@ -691,17 +713,18 @@ void TargetBvh::build(const MeshScene& target, const std::vector<int>& mortonOrd
 }
 
 bool TargetBvh::anyLeafOverlaps(const Vec3& lo, const Vec3& hi, double grow) const {
-    if (nodes.empty()) return false;
+    if (nodes.empty() || !boxesOverlap(lo, hi, nodes[0].lo, nodes[0].hi, grow)) return false;
+    // The stack holds nodes whose grown boxes overlap; an inner node's two children are tested together.
     int stack[64];
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
         const int i = stack[--top];
         const Node& node = nodes[i];
-        if (!boxesOverlap(lo, hi, node.lo, node.hi, grow)) continue;
         if (node.count > 0) return true;
-        stack[top++] = node.right;
-        stack[top++] = i + 1;
+        const int overlaps = boxOverlapsPair(lo, hi, childBoxes[i], grow);
+        if (overlaps & 2) stack[top++] = node.right;
+        if (overlaps & 1) stack[top++] = i + 1;
     }
     return false;
 }
