@@ -37,6 +37,14 @@ bool boxesOverlap(const Vec3& alo, const Vec3& ahi, const Vec3& blo, const Vec3&
     return true;
 }
 
+// Box c (0 or 1) of a pair stored axis by axis.
+void boxOfPair(const TargetBvh::ChildBoxes& cb, int c, Vec3& lo, Vec3& hi) {
+    for (int k = 0; k < 3; ++k) {
+        lo[k] = cb.lo[k][c];
+        hi[k] = cb.hi[k][c];
+    }
+}
+
 // Which of two boxes (cb, axis by axis), grown by `grow`, overlap box [lo, hi]: bit 0 the first, bit 1 the second.
 // boxesOverlap on each (the same comparisons, two boxes per SSE2 instruction).
 int boxOverlapsPair(const Vec3& lo, const Vec3& hi, const TargetBvh::ChildBoxes& cb, double grow) {
@@ -52,7 +60,8 @@ int boxOverlapsPair(const Vec3& lo, const Vec3& hi, const TargetBvh::ChildBoxes&
 #else
     int mask = 0;
     for (int c = 0; c < 2; ++c) {
-        const Vec3 blo(cb.lo[0][c], cb.lo[1][c], cb.lo[2][c]), bhi(cb.hi[0][c], cb.hi[1][c], cb.hi[2][c]);
+        Vec3 blo, bhi;
+        boxOfPair(cb, c, blo, bhi);
         if (boxesOverlap(lo, hi, blo, bhi, grow)) mask |= 1 << c;
     }
     return mask;
@@ -136,7 +145,8 @@ int segmentMeetsPair(const Segment& g, const TargetBvh::ChildBoxes& cb, double g
 #endif
     int mask = 0;
     for (int c = 0; c < 2; ++c) {
-        const Vec3 lo(cb.lo[0][c], cb.lo[1][c], cb.lo[2][c]), hi(cb.hi[0][c], cb.hi[1][c], cb.hi[2][c]);
+        Vec3 lo, hi;
+        boxOfPair(cb, c, lo, hi);
         if (segmentMeetsBox(g, lo, hi, grow)) mask |= 1 << c;
     }
     return mask;
