@@ -258,12 +258,8 @@ int newAnchorAt(const Transform& X_A, MeshRayCache& cache) {
 // leaves room.
 int predictedAnchor(const Transform& X_TC, int old, int b, MeshRayCache& cache) {
     if (cache.anchors[old].successorCall == cache.calls) return cache.anchors[old].successor;
-    int result = cache.callPredicted;
-    if (result >= 0) {
-        cache.anchors[old].successorCall = cache.calls;
-        cache.anchors[old].successor = result;
-        return result;
-    }
+    if (cache.callPredicted >= 0) return cache.callPredicted;
+    int result = -1;
     const Transform X_old = cache.anchors[old].X_TC;
     const SimTK::Rotation step = X_TC.R() * ~X_old.R();
     const SimTK::Vec4 aa = step.convertRotationToAngleAxis();
